@@ -1,0 +1,58 @@
+# Finds every third-party dependency from Debian 12 packages (scripts/install-deps.sh installs them) and
+# works around the packaging faults noted below, so the rest of the build sees clean imported targets.
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(glm REQUIRED CONFIG)
+
+# GL function loader: glad 2 generates a multi-context (--mx) loader at build time, so every GL device owns its
+# own function table filled through the host's getProcAddress. No GL symbol is linked directly.
+find_program(DERMIS_GLAD_EXECUTABLE glad REQUIRED DOC "glad 2 generator (Debian: python3-glad)")
+set(DERMIS_GLAD_DIR "${CMAKE_BINARY_DIR}/glad")
+set(DERMIS_GLAD_EXTENSIONS
+    GL_KHR_debug,GL_ARB_clip_control,GL_EXT_texture_compression_rgtc,GL_ARB_texture_compression_rgtc,GL_EXT_texture_filter_anisotropic,GL_ARB_gl_spirv)
+add_custom_command(
+  OUTPUT "${DERMIS_GLAD_DIR}/src/gl.c" "${DERMIS_GLAD_DIR}/include/glad/gl.h"
+  COMMAND "${DERMIS_GLAD_EXECUTABLE}" --api gl:core=4.5 --extensions ${DERMIS_GLAD_EXTENSIONS}
+          --out-path "${DERMIS_GLAD_DIR}" --reproducible --quiet c --mx
+  COMMENT "Generating the OpenGL 4.5 core loader with glad"
+  VERBATIM)
+add_library(dermis_glad STATIC "${DERMIS_GLAD_DIR}/src/gl.c")
+target_include_directories(dermis_glad SYSTEM PUBLIC "$<BUILD_INTERFACE:${DERMIS_GLAD_DIR}/include>")
+add_library(dermis::glad ALIAS dermis_glad)
+
+# EGL for headless contexts (Mesa's surfaceless platform or an EGL device).
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+
+if(DERMIS_WITH_IMPORT)
+  # OpenSubdiv: the Debian config names static libraries (libosdCPU.a) that libosd-dev does not ship, so build
+  # an imported target from the shared library directly.
+  find_path(DERMIS_OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+  find_library(DERMIS_OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
+  add_library(dermis_opensubdiv INTERFACE IMPORTED)
+  target_include_directories(dermis_opensubdiv SYSTEM INTERFACE "${DERMIS_OSD_INCLUDE_DIR}")
+  target_link_libraries(dermis_opensubdiv INTERFACE "${DERMIS_OSD_CPU_LIBRARY}")
+
+  # tinygltf: Debian ships the compiled library and a config with target TinyGLTF::TinyGLTF.
+  find_package(TinyGLTF REQUIRED CONFIG)
+  find_package(nlohmann_json REQUIRED CONFIG)
+
+  # OpenImageIO: Debian's exported config is unusable without extra packages: its targets reference
+  # /usr/bin/iconvert (openimageio-tools), /usr/include/opencv4 (OpenCV headers), and through Imath's config a
+  # Python binding library (python3-imath). The library itself needs none of them, so import it directly.
+  find_path(DERMIS_OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+  find_path(DERMIS_IMATH_INCLUDE_DIR Imath/half.h REQUIRED)
+  find_library(DERMIS_OIIO_LIBRARY NAMES OpenImageIO REQUIRED)
+  find_library(DERMIS_OIIO_UTIL_LIBRARY NAMES OpenImageIO_Util REQUIRED)
+  add_library(dermis_openimageio INTERFACE IMPORTED)
+  target_include_directories(dermis_openimageio SYSTEM INTERFACE "${DERMIS_OIIO_INCLUDE_DIR}"
+                                                                 "${DERMIS_IMATH_INCLUDE_DIR}/Imath")
+  target_link_libraries(dermis_openimageio INTERFACE "${DERMIS_OIIO_LIBRARY}" "${DERMIS_OIIO_UTIL_LIBRARY}")
+endif()
+
+if(DERMIS_WITH_GLFW)
+  find_package(glfw3 REQUIRED CONFIG)
+endif()
+
+if(DERMIS_BUILD_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+endif()

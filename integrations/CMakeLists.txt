@@ -1,0 +1,2 @@
+# Glue for hosts: headless EGL contexts, GLFW windows, adopting a host's GL context or Vulkan device.
+add_subdirectory(egl)

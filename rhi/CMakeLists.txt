@@ -1,0 +1,13 @@
+# The render-hardware interface: the abstract API (dermis::rhi) and its backends.
+add_library(dermis_rhi STATIC
+  src/format.cpp
+  src/log.cpp
+  src/names.cpp
+  src/result.cpp)
+add_library(dermis::rhi ALIAS dermis_rhi)
+target_include_directories(dermis_rhi PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+target_compile_features(dermis_rhi PUBLIC cxx_std_20)
+dermis_set_warnings(dermis_rhi)
+
+add_subdirectory(mock)
+add_subdirectory(gl)

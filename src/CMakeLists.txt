@@ -1,0 +1,19 @@
+# The plugin. dermis::dermis is the core (meshes, subdivision, skinning, the passes); it takes geometry and
+# pixels from the host through plain C++ descriptions. dermis::image (OpenImageIO) and dermis::import
+# (tinygltf) are separate so an engine with its own asset pipeline can leave them out.
+add_library(dermis STATIC
+  core/mesh.cpp
+  core/result.cpp)
+add_library(dermis::dermis ALIAS dermis)
+target_include_directories(dermis
+  PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis PUBLIC dermis::rhi glm::glm PRIVATE dermis::shaders)
+target_compile_definitions(dermis PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+dermis_set_warnings(dermis)
+
+add_subdirectory(subdiv)
+if(DERMIS_WITH_IMPORT)
+  add_subdirectory(image)
+  add_subdirectory(import)
+endif()

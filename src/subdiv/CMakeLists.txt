@@ -1,0 +1,1 @@
+# OpenSubdiv refinement (being written)
