@@ -23,15 +23,15 @@ add_library(dermis::glad ALIAS dermis_glad)
 # EGL for headless contexts (Mesa's surfaceless platform or an EGL device).
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 
-if(DERMIS_WITH_IMPORT)
-  # OpenSubdiv: the Debian config names static libraries (libosdCPU.a) that libosd-dev does not ship, so build
-  # an imported target from the shared library directly.
-  find_path(DERMIS_OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
-  find_library(DERMIS_OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
-  add_library(dermis_opensubdiv INTERFACE IMPORTED)
-  target_include_directories(dermis_opensubdiv SYSTEM INTERFACE "${DERMIS_OSD_INCLUDE_DIR}")
-  target_link_libraries(dermis_opensubdiv INTERFACE "${DERMIS_OSD_CPU_LIBRARY}")
+# OpenSubdiv: the Debian config names static libraries (libosdCPU.a) that libosd-dev does not ship, so build
+# an imported target from the shared library directly.
+find_path(DERMIS_OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+find_library(DERMIS_OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
+add_library(dermis_opensubdiv INTERFACE IMPORTED)
+target_include_directories(dermis_opensubdiv SYSTEM INTERFACE "${DERMIS_OSD_INCLUDE_DIR}")
+target_link_libraries(dermis_opensubdiv INTERFACE "${DERMIS_OSD_CPU_LIBRARY}")
 
+if(DERMIS_WITH_IMPORT)
   # tinygltf: Debian ships the compiled library and a config with target TinyGLTF::TinyGLTF.
   find_package(TinyGLTF REQUIRED CONFIG)
   find_package(nlohmann_json REQUIRED CONFIG)

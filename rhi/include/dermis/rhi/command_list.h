@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <type_traits>
 
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
@@ -39,8 +40,10 @@ class CommandList {
   // to `binding` as a std140 uniform block.
   virtual void pushUniforms(uint32_t binding, std::span<const std::byte> data) = 0;
   template <class T>
+    requires std::is_trivially_copyable_v<T> && (!std::is_convertible_v<const T&, std::span<const std::byte>>)
   void pushUniforms(uint32_t binding, const T& value) {
-    pushUniforms(binding, std::as_bytes(std::span<const T, 1>(&value, 1)));
+    // Dynamic extent, so this resolves to the virtual overload rather than back to the template.
+    pushUniforms(binding, std::span<const std::byte>(reinterpret_cast<const std::byte*>(&value), sizeof(T)));
   }
 
   // -- work --
@@ -51,6 +54,10 @@ class CommandList {
   virtual void dispatch(uint32_t groupsX, uint32_t groupsY = 1, uint32_t groupsZ = 1) = 0;
 
   // -- copies and readback --
+  // Writes `data` (1 .. kMaxUpdateBufferBytes) into `dst` at `offset`, in command order: per-frame data such as
+  // joint matrices. The bytes are copied when recorded. `dst` needs CopyDst usage and the CopyDst state.
+  static constexpr uint64_t kMaxUpdateBufferBytes = 65536;
+  virtual void updateBuffer(BufferHandle dst, uint64_t offset, std::span<const std::byte> data) = 0;
   virtual void copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHandle dst, uint64_t dstOffset,
                           uint64_t size) = 0;
   // Copies a whole mip level, tightly packed rows, into a buffer (Readback usage to read it on the host).

@@ -9,3 +9,4 @@
 #include "dermis/rhi/log.h"
 #include "dermis/rhi/message_id.h"
 #include "dermis/rhi/result.h"
+#include "dermis/rhi/owned.h"
