@@ -12,13 +12,20 @@ target_compile_definitions(dermis_test_support INTERFACE
 target_link_libraries(dermis_test_support INTERFACE GTest::gtest GTest::gtest_main)
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output")
 
-# dermis_add_test(<name> LABEL <unit|gl|...> SOURCES <files...> LIBRARIES <targets...>)
+# dermis_add_test(<name> LABEL <unit|gl|...> SOURCES <files...> LIBRARIES <targets...> [ONE_PROCESS])
+# Each GoogleTest case becomes its own CTest test, except with ONE_PROCESS: binaries linking OpenImageIO pay
+# about 1.4 s of shared-library loading per process, so they run as a single CTest test.
 function(dermis_add_test name)
-  cmake_parse_arguments(ARG "" "" "LABEL;SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "LABEL;SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dermis_test_support ${ARG_LIBRARIES})
   dermis_set_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}")
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(mock)
@@ -27,3 +34,4 @@ add_subdirectory(import)
 add_subdirectory(image)
 add_subdirectory(subdiv)
 add_subdirectory(plugin)
+add_subdirectory(view)
