@@ -1,2 +1,5 @@
 # Glue for hosts: headless EGL contexts, GLFW windows, adopting a host's GL context or Vulkan device.
 add_subdirectory(egl)
+if(DERMIS_WITH_GLFW)
+  add_subdirectory(glfw)
+endif()

@@ -1,1 +1,16 @@
-# (being written)
+# The OpenGL backend and the headless EGL integration, rendering for real on whatever EGL offers (Mesa llvmpipe
+# on CI). Each test creates its own context and device.
+dermis_add_test(dermis_gl_tests LABEL gl
+  SOURCES
+    gl_test_support.cpp
+    command_errors_test.cpp
+    compute_test.cpp
+    context_test.cpp
+    draw_test.cpp
+    formats_test.cpp
+    resources_test.cpp
+    sampler_test.cpp
+    shader_test.cpp
+  LIBRARIES dermis::rhi_gl dermis::egl dermis::glad)
+# shader_test.cpp checks the log translation for other drivers' formats through the backend's private header.
+target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl/src")

@@ -1,0 +1,429 @@
+// Device::submit: replays a validated list on the GL context. Recording already checked every command, so
+// execution only translates; the few failures left (an incomplete framebuffer, an allocation) stop the run.
+#include <algorithm>
+#include <array>
+#include <string>
+#include <variant>
+
+#include "command_list.h"
+#include "formats.h"
+#include "gl_device_impl.h"
+#include "gl_util.h"
+
+namespace dermis::rhi::gl {
+namespace {
+
+// The context state a host most likely relies on and that submit changes: clip control, sRGB framebuffer
+// writes and the draw framebuffer. Saved when submit starts, restored when it ends.
+class HostStateScope {
+ public:
+  explicit HostStateScope(const GladGLContext& gl) : gl_(gl) {
+    gl_.GetIntegerv(GL_CLIP_ORIGIN, &clipOrigin_);
+    gl_.GetIntegerv(GL_CLIP_DEPTH_MODE, &clipDepthMode_);
+    gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer_);
+    framebufferSrgb_ = gl_.IsEnabled(GL_FRAMEBUFFER_SRGB);
+  }
+  ~HostStateScope() {
+    gl_.ClipControl(GLenum(clipOrigin_), GLenum(clipDepthMode_));
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer_));
+    if (framebufferSrgb_)
+      gl_.Enable(GL_FRAMEBUFFER_SRGB);
+    else
+      gl_.Disable(GL_FRAMEBUFFER_SRGB);
+  }
+  HostStateScope(const HostStateScope&) = delete;
+  HostStateScope& operator=(const HostStateScope&) = delete;
+
+ private:
+  const GladGLContext& gl_;
+  GLint clipOrigin_ = GL_LOWER_LEFT;
+  GLint clipDepthMode_ = GL_NEGATIVE_ONE_TO_ONE;
+  GLint drawFramebuffer_ = 0;
+  bool framebufferSrgb_ = false;
+};
+
+class Executor {
+ public:
+  Executor(GlDevice& device, const RecordedList& list) : device_(device), gl_(device.gl()), list_(list) {}
+
+  Status run() {
+    HostStateScope host(gl_);
+    // The RHI's clip space is [0, 1] depth (DeviceInfo::depthZeroToOne) with GL's bottom-left origin.
+    gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    resetState();
+    if (!list_.uniforms.empty()) {
+      DERMIS_ASSIGN_OR_RETURN(
+          uniformBase_, device_.uniformRing().upload(gl_, list_.uniforms, device_.limits().uniformAlignment));
+    }
+    Status status;
+    for (const cmd::Command& command : list_.commands) {
+      status = std::visit([this](const auto& c) { return execute(c); }, command);
+      if (!status) break;
+    }
+    // After a failure part-way, the context's debug group stack must still be balanced for the host.
+    for (; openGroups_ > 0; --openGroups_) gl_.PopDebugGroup();
+    return status;
+  }
+
+ private:
+  // State that the pipelines never set but a host may have changed.
+  void resetState() {
+    for (GLenum cap : {GL_STENCIL_TEST, GL_RASTERIZER_DISCARD, GL_COLOR_LOGIC_OP, GL_PRIMITIVE_RESTART,
+                       GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_DEPTH_CLAMP})
+      gl_.Disable(cap);
+    gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
+
+  void pushGroup(const char* text, size_t length) {
+    const size_t limit = device_.limits().maxDebugMessageLength - 1;
+    gl_.PushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, GLsizei(std::min(length, limit)), text);
+    ++openGroups_;
+  }
+
+  void popGroup() {
+    gl_.PopDebugGroup();
+    --openGroups_;
+  }
+
+  // ---- render passes ----
+
+  Status execute(const cmd::BeginRenderPass& c) {
+    const RenderPassDesc& pass = list_.passes[c.pass];
+    passGroup_ = !pass.debugName.empty();
+    if (passGroup_) pushGroup(pass.debugName.data(), pass.debugName.size());
+
+    FramebufferKey key;
+    bool srgb = false;
+    uint32_t width = 0, height = 0;
+    for (const ColorAttachment& color : pass.colors) {
+      const GlTexture& texture = *device_.object(color.texture);
+      key.colors[key.colorCount] = texture.name;
+      key.mipLevels[key.colorCount++] = color.mipLevel;
+      srgb = srgb || texture.desc.format == Format::RGBA8_SRGB;
+      width = mipExtent(texture.desc.width, color.mipLevel);
+      height = mipExtent(texture.desc.height, color.mipLevel);
+    }
+    if (!pass.depth.texture.isNull()) {
+      const GlTexture& texture = *device_.object(pass.depth.texture);
+      key.depth = texture.name;
+      width = texture.desc.width;
+      height = texture.desc.height;
+    }
+    DERMIS_ASSIGN_OR_RETURN(framebuffer_, device_.framebuffers().get(gl_, key));
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
+    // sRGB attachments encode on write (and their clear colour, given linear, on clear); other formats are
+    // unaffected, but the host's setting is restored after submit anyway.
+    if (srgb)
+      gl_.Enable(GL_FRAMEBUFFER_SRGB);
+    else
+      gl_.Disable(GL_FRAMEBUFFER_SRGB);
+
+    gl_.Viewport(0, 0, GLsizei(width), GLsizei(height));
+    gl_.DepthRangef(0.0f, 1.0f);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(0, 0, GLsizei(width), GLsizei(height));
+
+    // Clears obey the depth write mask; the bound pipeline's mask is put back below.
+    gl_.DepthMask(GL_TRUE);
+    std::array<GLenum, kMaxColorAttachments + 1> discard{};
+    GLsizei discardCount = 0;
+    for (size_t i = 0; i < pass.colors.size(); ++i) {
+      const ColorAttachment& color = pass.colors[i];
+      if (color.load == LoadOp::Clear)
+        gl_.ClearNamedFramebufferfv(framebuffer_, GL_COLOR, GLint(i), color.clearColor);
+      if (color.load == LoadOp::DontCare) discard[size_t(discardCount++)] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+    }
+    if (!pass.depth.texture.isNull()) {
+      if (pass.depth.load == LoadOp::Clear)
+        gl_.ClearNamedFramebufferfv(framebuffer_, GL_DEPTH, 0, &pass.depth.clearDepth);
+      if (pass.depth.load == LoadOp::DontCare) discard[size_t(discardCount++)] = GL_DEPTH_ATTACHMENT;
+    }
+    // Undefined contents: tell the driver it need not load them (tile-based GPUs skip the read).
+    if (discardCount) gl_.InvalidateNamedFramebufferData(framebuffer_, discardCount, discard.data());
+    if (pipeline_ && !pipeline_->compute) gl_.DepthMask(pipeline_->depth.write ? GL_TRUE : GL_FALSE);
+    pass_ = &pass;
+    return okStatus();
+  }
+
+  Status execute(const cmd::EndRenderPass&) {
+    std::array<GLenum, kMaxColorAttachments + 1> discard{};
+    GLsizei discardCount = 0;
+    for (size_t i = 0; i < pass_->colors.size(); ++i)
+      if (pass_->colors[i].store == StoreOp::DontCare)
+        discard[size_t(discardCount++)] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+    if (!pass_->depth.texture.isNull() && pass_->depth.store == StoreOp::DontCare)
+      discard[size_t(discardCount++)] = GL_DEPTH_ATTACHMENT;
+    if (discardCount) gl_.InvalidateNamedFramebufferData(framebuffer_, discardCount, discard.data());
+    if (passGroup_) popGroup();
+    pass_ = nullptr;
+    return okStatus();
+  }
+
+  Status execute(const cmd::SetViewport& c) {
+    const Viewport& v = c.viewport;
+    gl_.ViewportIndexedf(0, v.x, v.y, v.width, v.height);
+    gl_.DepthRangef(v.minDepth, v.maxDepth);
+    return okStatus();
+  }
+
+  Status execute(const cmd::SetScissor& c) {
+    gl_.Scissor(c.rect.x, c.rect.y, GLsizei(c.rect.width), GLsizei(c.rect.height));
+    return okStatus();
+  }
+
+  // ---- state ----
+
+  Status execute(const cmd::BindPipeline& c) {
+    pipeline_ = device_.object(c.pipeline);
+    gl_.UseProgram(pipeline_->program);
+    if (pipeline_->compute) return okStatus();
+    gl_.BindVertexArray(pipeline_->vao);
+
+    const RasterState& raster = pipeline_->raster;
+    if (raster.cull == CullMode::None) {
+      gl_.Disable(GL_CULL_FACE);
+    } else {
+      gl_.Enable(GL_CULL_FACE);
+      gl_.CullFace(raster.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+    }
+    gl_.FrontFace(raster.frontFace == FrontFace::CounterClockwise ? GL_CCW : GL_CW);
+    if (raster.depthBiasConstant != 0.0f || raster.depthBiasSlope != 0.0f) {
+      gl_.Enable(GL_POLYGON_OFFSET_FILL);
+      gl_.PolygonOffset(raster.depthBiasSlope, raster.depthBiasConstant);
+    } else {
+      gl_.Disable(GL_POLYGON_OFFSET_FILL);
+    }
+
+    // GL writes depth only while the depth test is on: a write without a test becomes an ALWAYS test.
+    const DepthState& depth = pipeline_->depth;
+    if (depth.test || depth.write) {
+      gl_.Enable(GL_DEPTH_TEST);
+      gl_.DepthFunc(depth.test ? compareFunc(depth.compare) : GL_ALWAYS);
+    } else {
+      gl_.Disable(GL_DEPTH_TEST);
+    }
+    gl_.DepthMask(depth.write ? GL_TRUE : GL_FALSE);
+
+    switch (pipeline_->blend) {
+      case BlendMode::Opaque:
+        gl_.Disable(GL_BLEND);
+        break;
+      case BlendMode::Additive:
+        gl_.Enable(GL_BLEND);
+        gl_.BlendEquation(GL_FUNC_ADD);
+        gl_.BlendFunc(GL_ONE, GL_ONE);
+        break;
+      case BlendMode::AlphaBlend:
+        gl_.Enable(GL_BLEND);
+        gl_.BlendEquation(GL_FUNC_ADD);
+        gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        break;
+    }
+    return okStatus();
+  }
+
+  Status execute(const cmd::BindVertexBuffer& c) {
+    vertexBuffers_[c.slot] = {device_.object(c.buffer)->name, c.offset};
+    return okStatus();
+  }
+
+  Status execute(const cmd::BindIndexBuffer& c) {
+    indexBuffer_ = device_.object(c.buffer)->name;
+    indexType_ = c.type;
+    indexOffset_ = c.offset;
+    return okStatus();
+  }
+
+  Status execute(const cmd::BindBufferRange& c) {
+    const GLenum target = c.type == BindingType::UniformBuffer ? GL_UNIFORM_BUFFER : GL_SHADER_STORAGE_BUFFER;
+    gl_.BindBufferRange(target, c.binding, device_.object(c.buffer)->name, GLintptr(c.offset),
+                        GLsizeiptr(c.size));
+    return okStatus();
+  }
+
+  Status execute(const cmd::BindTexture& c) {
+    gl_.BindTextureUnit(c.binding, device_.object(c.texture)->name);
+    gl_.BindSampler(c.binding, device_.object(c.sampler)->name);
+    return okStatus();
+  }
+
+  Status execute(const cmd::BindStorageTexture& c) {
+    const GlTexture& texture = *device_.object(c.texture);
+    gl_.BindImageTexture(c.binding, texture.name, GLint(c.mipLevel), GL_FALSE, 0, GL_READ_WRITE,
+                         glFormat(texture.desc.format).internalFormat);
+    return okStatus();
+  }
+
+  Status execute(const cmd::PushUniforms& c) {
+    gl_.BindBufferRange(GL_UNIFORM_BUFFER, c.binding, device_.uniformRing().buffer(),
+                        GLintptr(uniformBase_ + c.offset), GLsizeiptr(c.size));
+    return okStatus();
+  }
+
+  // ---- work ----
+
+  // Buffers join the pipeline's vertex array at draw time, because binds and pipeline changes may come in
+  // any order and the stride lives in the pipeline.
+  void attachVertexBuffers(bool indexed) {
+    for (size_t slot = 0; slot < pipeline_->vertexBuffers.size(); ++slot)
+      gl_.VertexArrayVertexBuffer(pipeline_->vao, GLuint(slot), vertexBuffers_[slot].name,
+                                  GLintptr(vertexBuffers_[slot].offset),
+                                  GLsizei(pipeline_->vertexBuffers[slot].stride));
+    if (indexed) gl_.VertexArrayElementBuffer(pipeline_->vao, indexBuffer_);
+  }
+
+  Status execute(const cmd::Draw& c) {
+    attachVertexBuffers(false);
+    gl_.DrawArraysInstancedBaseInstance(pipeline_->topology, GLint(c.firstVertex), GLsizei(c.vertexCount),
+                                        GLsizei(c.instanceCount), c.firstInstance);
+    return okStatus();
+  }
+
+  Status execute(const cmd::DrawIndexed& c) {
+    attachVertexBuffers(true);
+    const uint64_t indexSize = indexType_ == IndexType::UInt16 ? 2 : 4;
+    const auto* offset = reinterpret_cast<const void*>(uintptr_t(indexOffset_ + c.firstIndex * indexSize));
+    gl_.DrawElementsInstancedBaseVertexBaseInstance(
+        pipeline_->topology, GLsizei(c.indexCount),
+        indexType_ == IndexType::UInt16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT, offset,
+        GLsizei(c.instanceCount), c.vertexOffset, c.firstInstance);
+    return okStatus();
+  }
+
+  Status execute(const cmd::Dispatch& c) {
+    gl_.DispatchCompute(c.x, c.y, c.z);
+    return okStatus();
+  }
+
+  // ---- copies ----
+
+  // In command order: GL runs the upload after the queued work that still reads the old contents.
+  Status execute(const cmd::UpdateBuffer& c) {
+    gl_.NamedBufferSubData(device_.object(c.dst)->name, GLintptr(c.offset), GLsizeiptr(c.size),
+                           list_.updates.data() + c.dataOffset);
+    return okStatus();
+  }
+
+  Status execute(const cmd::CopyBuffer& c) {
+    gl_.CopyNamedBufferSubData(device_.object(c.src)->name, device_.object(c.dst)->name,
+                               GLintptr(c.srcOffset), GLintptr(c.dstOffset), GLsizeiptr(c.size));
+    return okStatus();
+  }
+
+  Status execute(const cmd::CopyTextureToBuffer& c) {
+    const GlTexture& texture = *device_.object(c.src);
+    const GlBuffer& buffer = *device_.object(c.dst);
+    // Into the buffer as a pixel-pack target: the copy stays on the GPU, no host round trip.
+    PixelStoreScope pack(gl_, PixelStoreScope::Direction::Pack);
+    gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer.name);
+    const auto space = GLsizei(std::min<uint64_t>(buffer.desc.size - c.dstOffset, uint64_t(INT32_MAX)));
+    auto* offset = reinterpret_cast<void*>(uintptr_t(c.dstOffset));
+    const GlFormat format = glFormat(texture.desc.format);
+    if (formatInfo(texture.desc.format).isCompressed)
+      gl_.GetCompressedTextureImage(texture.name, GLint(c.mipLevel), space, offset);
+    else
+      gl_.GetTextureImage(texture.name, GLint(c.mipLevel), format.pixelFormat, format.pixelType, space,
+                          offset);
+    return okStatus();
+  }
+
+  Status execute(const cmd::CopyTexture& c) {
+    const GlTexture& src = *device_.object(c.src);
+    const GlTexture& dst = *device_.object(c.dst);
+    for (uint32_t level = 0; level < src.desc.mipLevels; ++level)
+      gl_.CopyImageSubData(src.name, GL_TEXTURE_2D, GLint(level), 0, 0, 0, dst.name, GL_TEXTURE_2D,
+                           GLint(level), 0, 0, 0, GLsizei(mipExtent(src.desc.width, level)),
+                           GLsizei(mipExtent(src.desc.height, level)), 1);
+    return okStatus();
+  }
+
+  // ---- synchronisation and instrumentation ----
+
+  // GL orders everything except shader image stores and SSBO writes, so only uses that follow such writes
+  // need a barrier, with the bits of that use.
+  Status execute(const cmd::TransitionTexture& c) {
+    GlTexture& texture = *device_.object(c.texture);
+    if (const GLbitfield bits = texture.writes.transition(c.state, textureBarrierBits(c.state)))
+      gl_.MemoryBarrier(bits);
+    return okStatus();
+  }
+
+  Status execute(const cmd::TransitionBuffer& c) {
+    GlBuffer& buffer = *device_.object(c.buffer);
+    if (const GLbitfield bits = buffer.writes.transition(c.state, bufferBarrierBits(c.state)))
+      gl_.MemoryBarrier(bits);
+    return okStatus();
+  }
+
+  Status execute(const cmd::WriteTimestamp& c) {
+    GlQueryPool& pool = *device_.object(c.pool);
+    gl_.QueryCounter(pool.queries[c.index], GL_TIMESTAMP);
+    pool.written[c.index] = 1;
+    return okStatus();
+  }
+
+  Status execute(const cmd::BeginDebugLabel& c) {
+    pushGroup(list_.labels.data() + c.offset, c.size);
+    return okStatus();
+  }
+
+  Status execute(const cmd::EndDebugLabel&) {
+    popGroup();
+    return okStatus();
+  }
+
+  struct VertexBinding {
+    GLuint name = 0;
+    uint64_t offset = 0;
+  };
+
+  GlDevice& device_;
+  const GladGLContext& gl_;
+  const RecordedList& list_;
+  uint64_t uniformBase_ = 0;
+  const GlPipeline* pipeline_ = nullptr;
+  const RenderPassDesc* pass_ = nullptr;
+  GLuint framebuffer_ = 0;
+  bool passGroup_ = false;
+  uint32_t openGroups_ = 0;
+  std::array<VertexBinding, 32> vertexBuffers_{};
+  GLuint indexBuffer_ = 0;
+  IndexType indexType_ = IndexType::UInt32;
+  uint64_t indexOffset_ = 0;
+};
+
+// Resources may be destroyed between recording and submit; nothing runs if any of them was.
+template <class HandleT>
+Status checkLive(GlDevice& device, const std::vector<HandleT>& handles, const char* kind) {
+  for (HandleT handle : handles)
+    if (!device.object(handle))
+      return makeError(
+          ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
+          std::string("submit: a ") + kind + " the list uses was destroyed after it was recorded");
+  return okStatus();
+}
+
+}  // namespace
+
+Status GlDevice::submit(CommandList& list) {
+  DERMIS_TRY(checkLost());
+  auto* glList = dynamic_cast<GlCommandList*>(&list);
+  if (!glList || &glList->device() != this)
+    return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                     "submit: the command list was created by another device");
+  DERMIS_TRY(glList->seal());
+  const RecordedList& recorded = glList->recorded();
+  DERMIS_TRY(checkLive(*this, recorded.buffers, "buffer"));
+  DERMIS_TRY(checkLive(*this, recorded.textures, "texture"));
+  DERMIS_TRY(checkLive(*this, recorded.samplers, "sampler"));
+  DERMIS_TRY(checkLive(*this, recorded.pipelines, "pipeline"));
+  DERMIS_TRY(checkLive(*this, recorded.queryPools, "timestamp pool"));
+
+  const Status status = Executor(*this, recorded).run();
+  // A reset outranks whatever else went wrong: nothing else is worth reporting on a lost device.
+  DERMIS_TRY(checkReset());
+  return status;
+}
+
+}  // namespace dermis::rhi::gl

@@ -1,0 +1,178 @@
+// The GL device behind dermis::rhi::gl::createDevice. Private to the backend: command lists and the executor
+// reach the device's objects and limits through the accessors at the bottom.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "barriers.h"
+#include "debug_output.h"
+#include "dermis/rhi/detail/handle_pool.h"
+#include "dermis/rhi/gl/gl_device.h"
+#include "framebuffers.h"
+#include "uniform_ring.h"
+
+namespace dermis::rhi::gl {
+
+// What the context can do, queried once so recording validates without touching GL.
+struct Limits {
+  uint32_t maxTextureSize = 0;
+  uint32_t maxDrawBuffers = 0;
+  uint32_t maxVertexAttribs = 0;
+  uint32_t maxVertexBindings = 0;
+  uint32_t maxVertexStride = 0;
+  uint32_t maxVertexOffset = 0;
+  uint32_t maxTextureUnits = 0;
+  uint32_t maxImageUnits = 0;
+  uint32_t maxUniformBindings = 0;
+  uint32_t maxStorageBindings = 0;
+  uint32_t uniformAlignment = 0;
+  uint32_t storageAlignment = 0;
+  uint32_t maxComputeInvocations = 0;
+  std::array<uint32_t, 3> maxComputeGroups{};
+  float maxAnisotropy = 0.0f;  // 0 without EXT/ARB_texture_filter_anisotropic
+  uint32_t maxDebugMessageLength = 0;
+  uint32_t maxDebugGroupDepth = 0;
+};
+
+// Resources remember their description for validation, and the executor tracks their shader writes to pick
+// memory barriers when another kind of use follows.
+struct GlBuffer {
+  GLuint name = 0;
+  BufferDesc desc;
+  WriteTracker writes;
+};
+
+struct GlTexture {
+  GLuint name = 0;
+  TextureDesc desc;
+  WriteTracker writes;
+};
+
+struct GlSampler {
+  GLuint name = 0;
+};
+
+struct GlShader {
+  GLuint name = 0;
+  ShaderStage stage = ShaderStage::Vertex;
+  std::string debugName;
+};
+
+struct GlPipeline {
+  bool compute = false;
+  GLuint program = 0;
+  GLuint vao = 0;  // graphics only: attribute formats; buffers are attached at draw time
+  GLenum topology = GL_TRIANGLES;
+  RasterState raster;
+  DepthState depth;
+  BlendMode blend = BlendMode::Opaque;
+  std::vector<VertexBufferLayout> vertexBuffers;
+  std::vector<Format> colorFormats;
+  Format depthFormat = Format::Undefined;
+  std::vector<BindingSlot> bindings;
+  std::string debugName;
+};
+
+struct GlQueryPool {
+  std::vector<GLuint> queries;
+  std::vector<uint8_t> written;  // set when a submitted list wrote the query
+};
+
+class GlDevice final : public Device {
+ public:
+  GlDevice(const GladGLContext& gl, LogCallback log);
+  ~GlDevice() override;
+
+  // Queries limits and strings, installs debug output. Called once, right after construction.
+  Status initialise(bool debugOutput);
+
+  const DeviceInfo& info() const override { return info_; }
+
+  Result<BufferHandle> createBuffer(const BufferDesc& desc, std::span<const std::byte> initialData) override;
+  Result<TextureHandle> createTexture(const TextureDesc& desc) override;
+  Result<SamplerHandle> createSampler(const SamplerDesc& desc) override;
+  Result<ShaderHandle> createShader(const ShaderDesc& desc) override;
+  Result<PipelineHandle> createGraphicsPipeline(const GraphicsPipelineDesc& desc) override;
+  Result<PipelineHandle> createComputePipeline(const ComputePipelineDesc& desc) override;
+  Result<QueryPoolHandle> createTimestampPool(uint32_t count) override;
+
+  void destroy(BufferHandle handle) override;
+  void destroy(TextureHandle handle) override;
+  void destroy(SamplerHandle handle) override;
+  void destroy(ShaderHandle handle) override;
+  void destroy(PipelineHandle handle) override;
+  void destroy(QueryPoolHandle handle) override;
+
+  Status writeBuffer(BufferHandle buffer, uint64_t offset, std::span<const std::byte> data) override;
+  Status writeTexture(TextureHandle texture, uint32_t mipLevel, std::span<const std::byte> data) override;
+
+  Result<std::unique_ptr<CommandList>> createCommandList() override;
+  Status submit(CommandList& list) override;
+  Status waitIdle() override;
+
+  Status readBuffer(BufferHandle buffer, uint64_t offset, std::span<std::byte> out) override;
+  Result<std::vector<uint64_t>> readTimestamps(QueryPoolHandle pool, uint32_t first, uint32_t count) override;
+
+  void setLogCallback(LogCallback callback) override { log_ = std::move(callback); }
+
+  // -- backend internals --
+  const GladGLContext& gl() const { return gl_; }
+  const Limits& limits() const { return limits_; }
+  uint32_t debugErrors() const { return debug_.errorCount(); }
+  void log(LogLevel level, MessageId id, std::string_view text) const { emitLog(log_, level, id, text); }
+
+  // Null for null or stale handles.
+  GlBuffer* object(BufferHandle h) { return buffers_.get(h); }
+  GlTexture* object(TextureHandle h) { return textures_.get(h); }
+  GlSampler* object(SamplerHandle h) { return samplers_.get(h); }
+  GlShader* object(ShaderHandle h) { return shaders_.get(h); }
+  GlPipeline* object(PipelineHandle h) { return pipelines_.get(h); }
+  GlQueryPool* object(QueryPoolHandle h) { return queryPools_.get(h); }
+  const GlTexture* object(TextureHandle h) const { return textures_.get(h); }
+
+  FramebufferCache& framebuffers() { return framebuffers_; }
+  UniformRing& uniformRing() { return uniformRing_; }
+
+ private:
+  Status checkLost() const;
+  // Marks the device lost if the context reports a reset (the caller has just run GL work).
+  Status checkReset();
+  // Logs HandleStale for a destroy() of a handle that is not live.
+  void reportStale(const char* kind, bool wasIssued) const;
+  Result<GLuint> linkProgram(std::initializer_list<const GlShader*> shaders, const std::string& debugName);
+  void deleteAll();
+
+  GladGLContext gl_;
+  LogCallback log_;
+  DeviceInfo info_;
+  Limits limits_;
+  DebugOutput debug_;
+  bool lost_ = false;
+
+  detail::HandlePool<BufferHandle, GlBuffer> buffers_;
+  detail::HandlePool<TextureHandle, GlTexture> textures_;
+  detail::HandlePool<SamplerHandle, GlSampler> samplers_;
+  detail::HandlePool<ShaderHandle, GlShader> shaders_;
+  detail::HandlePool<PipelineHandle, GlPipeline> pipelines_;
+  detail::HandlePool<QueryPoolHandle, GlQueryPool> queryPools_;
+  FramebufferCache framebuffers_;
+  UniformRing uniformRing_;
+};
+
+// The live object behind a handle, or HandleNull/HandleStale naming the call and the kind of object.
+template <class HandleT>
+auto findObject(GlDevice& device, HandleT handle, const char* kind, std::string_view call)
+    -> Result<decltype(device.object(handle))> {
+  if (auto* object = device.object(handle)) return object;
+  return makeError(ErrorCode::InvalidHandle, handle.isNull() ? MessageId::HandleNull : MessageId::HandleStale,
+                   std::string(call) + ": " + (handle.isNull() ? "null " : "stale ") + kind + " handle");
+}
+
+}  // namespace dermis::rhi::gl

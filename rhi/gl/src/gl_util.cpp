@@ -1,0 +1,87 @@
+#include "gl_util.h"
+
+#include <algorithm>
+
+namespace dermis::rhi::gl {
+
+const char* glErrorName(GLenum error) {
+  switch (error) {
+    case GL_NO_ERROR:
+      return "GL_NO_ERROR";
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    case GL_STACK_OVERFLOW:
+      return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW:
+      return "GL_STACK_UNDERFLOW";
+    case GL_CONTEXT_LOST:
+      return "GL_CONTEXT_LOST";
+    default:
+      return "unknown GL error";
+  }
+}
+
+Status checkAllocation(const GladGLContext& gl, std::string_view what) {
+  // GL keeps one flag per error kind; a few reads drain them all. The bound protects against a context that
+  // keeps reporting GL_CONTEXT_LOST.
+  GLenum first = GL_NO_ERROR;
+  bool outOfMemory = false;
+  for (int i = 0; i < 8; ++i) {
+    const GLenum error = gl.GetError();
+    if (error == GL_NO_ERROR) break;
+    if (first == GL_NO_ERROR) first = error;
+    outOfMemory = outOfMemory || error == GL_OUT_OF_MEMORY;
+  }
+  if (outOfMemory)
+    return makeError(ErrorCode::OutOfMemory, MessageId::DeviceOutOfMemory,
+                     std::string(what) + ": the GL implementation is out of memory (GL_OUT_OF_MEMORY)");
+  if (first != GL_NO_ERROR)
+    return makeError(ErrorCode::Backend, MessageId::DeviceBackendError,
+                     std::string(what) + " failed with " + glErrorName(first));
+  return okStatus();
+}
+
+void labelObject(const GladGLContext& gl, GLenum identifier, GLuint name, const std::string& label) {
+  if (label.empty()) return;
+  GLint maxLength = 0;
+  gl.GetIntegerv(GL_MAX_LABEL_LENGTH, &maxLength);
+  const auto length = std::min<GLsizei>(GLsizei(label.size()), std::max(0, maxLength - 1));
+  gl.ObjectLabel(identifier, name, length, label.data());
+}
+
+std::string describe(std::string_view kind, const std::string& debugName) {
+  std::string text(kind);
+  if (debugName.empty()) return text + " (unnamed)";
+  text.append(" '").append(debugName).append("'");
+  return text;
+}
+
+PixelStoreScope::PixelStoreScope(const GladGLContext& gl, Direction direction) : gl_(gl) {
+  const bool pack = direction == Direction::Pack;
+  names_[0] = pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT;
+  names_[1] = pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH;
+  names_[2] = pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS;
+  names_[3] = pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS;
+  bufferTarget_ = pack ? GL_PIXEL_PACK_BUFFER : GL_PIXEL_UNPACK_BUFFER;
+  for (int i = 0; i < kParameters; ++i) {
+    gl_.GetIntegerv(names_[i], &saved_[i]);
+    gl_.PixelStorei(names_[i], i == 0 ? 1 : 0);
+  }
+  gl_.GetIntegerv(pack ? GL_PIXEL_PACK_BUFFER_BINDING : GL_PIXEL_UNPACK_BUFFER_BINDING, &savedBuffer_);
+  gl_.BindBuffer(bufferTarget_, 0);
+}
+
+PixelStoreScope::~PixelStoreScope() {
+  for (int i = 0; i < kParameters; ++i) gl_.PixelStorei(names_[i], saved_[i]);
+  gl_.BindBuffer(bufferTarget_, GLuint(savedBuffer_));
+}
+
+}  // namespace dermis::rhi::gl

@@ -1,0 +1,51 @@
+// Small helpers shared by the backend's files: GL error names, allocation checks, object labels, pixel-store
+// scopes, and how objects are named in messages.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <string>
+#include <string_view>
+
+#include "dermis/rhi/descriptions.h"
+#include "dermis/rhi/result.h"
+
+namespace dermis::rhi::gl {
+
+const char* glErrorName(GLenum error);
+
+// Reads the GL error flags after an allocation: GL_OUT_OF_MEMORY becomes OutOfMemory/DeviceOutOfMemory, any
+// other error DeviceBackendError. `what` names the call and the object ("glTextureStorage2D for texture
+// 'a'").
+Status checkAllocation(const GladGLContext& gl, std::string_view what);
+
+// glObjectLabel, shortened to the context's label limit; no-op for an empty label.
+void labelObject(const GladGLContext& gl, GLenum identifier, GLuint name, const std::string& label);
+
+// Shared by sampler comparison and the depth test.
+GLenum compareFunc(CompareOp op);
+
+// "texture 'albedo'", or "texture (unnamed)".
+std::string describe(std::string_view kind, const std::string& debugName);
+
+// Sets tightly packed rows (alignment 1, no row length or skips) and no pixel buffer for client-memory
+// transfers in one direction, restoring the host's values on destruction. Hosts commonly leave
+// GL_UNPACK_ALIGNMENT at 4 or a pixel-unpack buffer bound; either would corrupt our transfers.
+class PixelStoreScope {
+ public:
+  enum class Direction { Pack, Unpack };
+  PixelStoreScope(const GladGLContext& gl, Direction direction);
+  ~PixelStoreScope();
+  PixelStoreScope(const PixelStoreScope&) = delete;
+  PixelStoreScope& operator=(const PixelStoreScope&) = delete;
+
+ private:
+  static constexpr int kParameters = 4;
+  const GladGLContext& gl_;
+  GLenum names_[kParameters];
+  GLint saved_[kParameters] = {};
+  GLenum bufferTarget_;
+  GLint savedBuffer_ = 0;
+};
+
+}  // namespace dermis::rhi::gl
