@@ -1,1 +1,15 @@
-# (being written)
+# dermis::image tests (CPU only). zlib builds PNG streams by hand for the colour-chunk and damaged-file tests.
+if(NOT TARGET dermis::image)  # DERMIS_WITH_IMPORT=OFF builds no image library
+  return()
+endif()
+find_package(ZLIB REQUIRED)
+dermis_add_test(dermis_image_tests LABEL unit
+  SOURCES
+    bc5_test.cpp
+    convert_test.cpp
+    image_errors_test.cpp
+    image_io_test.cpp
+    normal_map_test.cpp
+    shared_assets_test.cpp
+  LIBRARIES dermis::image ZLIB::ZLIB
+  ONE_PROCESS)

@@ -1,0 +1,160 @@
+// readImage and readImageFromMemory through OpenImageIO.
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "dermis/image.h"
+#include "oiio_errors.h"
+#include "png_check.h"
+
+namespace dermis::image {
+namespace {
+
+Error readError(ErrorCode code, MessageId id, std::string_view name, const std::string& problem) {
+  return makeError(code, id, "image '" + std::string(name) + "': " + problem);
+}
+
+// The sRGB rule documented on Image::srgb. OIIO 2.4 itself reports "sRGB" for untagged PNGs and for every
+// JPEG; the last clause keeps that behaviour for builds that leave the attribute empty.
+bool declaresSrgb(const OIIO::ImageSpec& spec, std::string_view formatName) {
+  const std::string colourSpace = spec.get_string_attribute("oiio:ColorSpace");
+  if (OIIO::Strutil::iequals(colourSpace, "sRGB")) return true;
+  // A PNG gAMA of 1/2.2 or a TGA gamma of 2.2: the GPU's sRGB decode is the closest transfer it has.
+  if (std::abs(spec.get_float_attribute("oiio:Gamma", 0.f) - 2.2f) < 0.05f) return true;
+  const bool eightBit = spec.format == OIIO::TypeDesc::UINT8;
+  return colourSpace.empty() && eightBit && (formatName == "png" || formatName == "jpeg");
+}
+
+// Checks the header of an opened input, then reads all channels of subimage 0 as float.
+Result<Image> decode(OIIO::ImageInput& input, std::string_view name) {
+  const OIIO::ImageSpec& spec = input.spec();
+  const std::string extents = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1)
+    return readError(ErrorCode::InvalidData, MessageId::ImageSize, name,
+                     "header declares " + extents + "x" + std::to_string(spec.depth) +
+                         ", expected a 2D image of at least 1x1");
+  if (uint32_t(spec.width) > kMaxImageExtent || uint32_t(spec.height) > kMaxImageExtent)
+    return readError(
+        ErrorCode::InvalidData, MessageId::ImageSize, name,
+        "header declares " + extents + ", above the limit of " + std::to_string(kMaxImageExtent));
+  if (spec.nchannels < 1 || uint32_t(spec.nchannels) > kMaxImageChannels)
+    return readError(ErrorCode::UnsupportedFormat, MessageId::ImageFormat, name,
+                     std::to_string(spec.nchannels) + " channels, at most " +
+                         std::to_string(kMaxImageChannels) + " are supported");
+
+  Image image;
+  image.width = uint32_t(spec.width);
+  image.height = uint32_t(spec.height);
+  image.channels = uint32_t(spec.nchannels);
+  image.srgb = declaresSrgb(spec, input.format_name());
+  image.pixels.resize(size_t(image.width) * image.height * image.channels);
+  const bool read = input.read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, image.pixels.data());
+  // The JPEG and TIFF readers return true for truncated data and only record the problem, so look at both.
+  const std::string problem = takeOiioError(input);
+  if (!read || !problem.empty())
+    return readError(ErrorCode::InvalidData, MessageId::ImageRead, name,
+                     "truncated or damaged " + std::string(input.format_name()) + " data (" + problem + ")");
+  return image;
+}
+
+// Opens `oiioName` (a path, or a name that picks the reader when `proxy` supplies the bytes) and decodes it.
+// OIIO and allocation can throw; nothing may cross the API, so every exception becomes an ImageRead error.
+Result<Image> openAndDecode(const std::string& oiioName, OIIO::Filesystem::IOProxy* proxy,
+                            std::string_view name) {
+  try {
+    OIIO::ImageSpec config;
+    // PNG and TGA store straight alpha, which OIIO would premultiply; Image keeps values as stored.
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    // OIIO 2.4's open() with a config creates the reader with the proxy but then opens it by name, as a file,
+    // unless the config carries the proxy too.
+    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto input = OIIO::ImageInput::open(oiioName, &config, proxy);
+    if (!input)
+      return readError(ErrorCode::UnsupportedFormat, MessageId::ImageFormat, name,
+                       "not an image OpenImageIO can read (" + takeOiioError() + ")");
+    Result<Image> image = decode(*input, name);
+    input->close();
+    takeOiioError(*input);  // nothing a close of a read-only file says changes the outcome
+    return image;
+  } catch (const std::exception& e) {
+    takeOiioError();
+    return readError(ErrorCode::Backend, MessageId::ImageRead, name,
+                     std::string("reading failed with an exception: ") + e.what());
+  }
+}
+
+// OIIO parses the name it is given as a path (refusing an empty one, reading "a:b" as a format prefix); for
+// data in memory only the extension matters, to pick the first reader to try, so hand it nothing else.
+std::string oiioNameForMemory(std::string_view nameHint) {
+  const std::string extension = std::filesystem::path(nameHint).extension().string();
+  const bool plain = extension.size() > 1 && std::all_of(extension.begin() + 1, extension.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) != 0;
+                     });
+  return plain ? "memory" + extension : "memory";
+}
+
+Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view name,
+                           const std::string& oiioName) {
+  if (data.empty()) return readError(ErrorCode::InvalidData, MessageId::ImageRead, name, "no data (0 bytes)");
+  if (hasPngSignature(data)) DERMIS_TRY(checkPngStream(data, name));
+  OIIO::Filesystem::IOMemReader proxy(data.data(), data.size());
+  return openAndDecode(oiioName, &proxy, name);
+}
+
+}  // namespace
+
+Result<Image> readImage(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    return readError(ErrorCode::Io, MessageId::ImageRead, name, "file not found");
+  if (!std::filesystem::is_regular_file(status))
+    return readError(ErrorCode::Io, MessageId::ImageRead, name, "not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec)
+    return readError(ErrorCode::Io, MessageId::ImageRead, name, "cannot read the size: " + ec.message());
+  if (size == 0) return readError(ErrorCode::InvalidData, MessageId::ImageRead, name, "the file is empty");
+
+  std::ifstream file(path, std::ios::binary);
+  if (!file)
+    return readError(ErrorCode::Io, MessageId::ImageRead, name,
+                     std::string("cannot open: ") + std::strerror(errno));
+  std::array<std::byte, 8> signature{};
+  file.read(reinterpret_cast<char*>(signature.data()), signature.size());
+  if (!file || !hasPngSignature(signature)) {
+    file.close();
+    return openAndDecode(name, nullptr, name);
+  }
+
+  // PNGs are checked before libpng sees them (see png_check.h), which needs the whole file in memory.
+  std::vector<std::byte> bytes;
+  try {
+    bytes.resize(size);
+  } catch (const std::bad_alloc&) {
+    return readError(ErrorCode::OutOfMemory, MessageId::ImageRead, name,
+                     "file of " + std::to_string(size) + " bytes does not fit in memory");
+  }
+  file.seekg(0);
+  file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+  if (!file) return readError(ErrorCode::Io, MessageId::ImageRead, name, "read failed");
+  return decodeMemory(bytes, name, name);
+}
+
+Result<Image> readImageFromMemory(std::span<const std::byte> data, std::string_view nameHint) {
+  return decodeMemory(data, nameHint.empty() ? "(memory)" : nameHint, oiioNameForMemory(nameHint));
+}
+
+}  // namespace dermis::image
