@@ -1,1 +1,32 @@
-# (being written)
+# dermis::import: glTF 2.0 characters (tinygltf) with their textures (dermis::image). The CPU skeleton, animation
+# and skinning it produces data for are plain core code, compiled into dermis::dermis from here so that this
+# directory owns them without touching the core's source list.
+target_sources(dermis PRIVATE
+  ${PROJECT_SOURCE_DIR}/src/core/skeleton/animation.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/skeleton/pose.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/skeleton/skinning.cpp)
+
+add_library(dermis_import STATIC
+  accessors.cpp
+  animation_import.cpp
+  glb.cpp
+  gltf_document.cpp
+  gltf_import.cpp
+  hierarchy.cpp
+  material_description.cpp
+  material_import.cpp
+  mesh_import.cpp
+  preflight.cpp
+  skin.cpp
+  texture_load.cpp
+  uri.cpp
+  weights.cpp
+  weld.cpp
+  material_convert.cpp)
+add_library(dermis::import ALIAS dermis_import)
+target_include_directories(dermis_import PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# tinygltf's and nlohmann's headers come in as SYSTEM includes (imported targets), so their warnings stay theirs.
+target_link_libraries(dermis_import
+  PUBLIC dermis::dermis
+  PRIVATE dermis_image TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+dermis_set_warnings(dermis_import)
