@@ -2,7 +2,18 @@
 # include/ (*.glsl) are pulled in with #include "..." and are host-includable (see docs/shaders.md).
 set(DERMIS_ENTRY_SHADERS
     texture_light.vert
-    texture_light.frag)
+    texture_light.frag
+    skinning.comp
+    refine.comp
+    final.vert
+    final.frag
+    dilate_seed.comp
+    dilate_jump.comp
+    dilate_resolve.comp
+    fullscreen.vert
+    blur.frag
+    blur.comp
+    shadow.vert)
 
 add_library(dermis_shaders STATIC src/embedded.cpp)
 add_library(dermis::shaders ALIAS dermis_shaders)

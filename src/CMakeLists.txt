@@ -2,8 +2,28 @@
 # pixels from the host through plain C++ descriptions. dermis::image (OpenImageIO) and dermis::import
 # (tinygltf) are separate so an engine with its own asset pipeline can leave them out.
 add_library(dermis STATIC
+  core/character_geometry.cpp
+  core/default_scene.cpp
+  core/frame.cpp
+  core/gpu_mesh.cpp
+  core/gpu_types.cpp
   core/mesh.cpp
-  core/result.cpp)
+  core/readback.cpp
+  core/renderer.cpp
+  core/result.cpp
+  core/shader_cache.cpp
+  passes/compute_pass.cpp
+  passes/refine_pass.cpp
+  passes/skinning_pass.cpp
+  passes/texture_light_pass.cpp
+  core/gpu_material.cpp
+  core/procedural_textures.cpp
+  passes/final_pass.cpp
+  core/poisson_disc.cpp
+  passes/dilation_pass.cpp
+  passes/blur_pass.cpp
+  core/shadow_fit.cpp
+  passes/shadow_pass.cpp)
 add_library(dermis::dermis ALIAS dermis)
 target_include_directories(dermis
   PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"

@@ -41,6 +41,7 @@ using rhi::okStatus;
   X(ImageSize, 3202, "image.size")                              \
   X(ImageWrite, 3203, "image.write")                            \
   X(MaterialDescription, 3204, "material.description")          \
+  X(MaterialInvalid, 3205, "material.invalid")                  \
   /* subdivision: 3300-3399 */                                  \
   X(SubdivTopology, 3300, "subdiv.topology")                    \
   X(SubdivLevel, 3301, "subdiv.level")                          \
@@ -50,6 +51,7 @@ using rhi::okStatus;
   X(RendererResource, 3402, "renderer.resource")                \
   X(RendererTarget, 3403, "renderer.target")                    \
   X(RendererLights, 3404, "renderer.lights")                    \
+  X(RendererShadow, 3405, "renderer.shadow")                    \
   /* integrations: 3500-3599 */                                 \
   X(EglNoDisplay, 3500, "egl.no_display")                       \
   X(EglInitialize, 3501, "egl.initialize")                      \

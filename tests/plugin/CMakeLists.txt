@@ -1,1 +1,74 @@
-# plugin tests (being written)
+# Plugin tests: the passes against CPU references (gl) and the recorded streams on the mock RHI (unit).
+add_library(dermis_test_reference STATIC texture_light_reference.cpp)
+target_link_libraries(dermis_test_reference PUBLIC dermis::dermis)
+dermis_set_warnings(dermis_test_reference)
+
+dermis_add_test(dermis_plugin_gl_tests LABEL gl
+  SOURCES texture_light_gl_test.cpp
+  LIBRARIES dermis_test_reference dermis::egl)
+
+if(DERMIS_WITH_IMPORT)
+  # GPU skinning and refinement against the CPU reference on the shared Khronos samples. Uses internal headers.
+  dermis_add_test(dermis_skin_refine_gl_tests LABEL gl
+    SOURCES skin_refine_gl_test.cpp
+    LIBRARIES dermis::dermis dermis::import dermis::egl dermis::shaders
+    ONE_PROCESS)
+  target_include_directories(dermis_skin_refine_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+endif()
+
+# The final camera pass against its CPU reference, and golden images of whole frames. Both use dermis::image (BC5
+# encoding, PNG files), so they need the import build and run as one process each.
+if(TARGET dermis::import)
+  add_library(dermis_final_reference STATIC final_reference.cpp)
+  target_link_libraries(dermis_final_reference PUBLIC dermis::dermis)
+  dermis_set_warnings(dermis_final_reference)
+
+  dermis_add_test(dermis_final_pass_gl_tests LABEL gl
+    SOURCES final_pass_gl_test.cpp
+    LIBRARIES dermis_final_reference dermis::egl dermis::image
+    ONE_PROCESS)
+  target_include_directories(dermis_final_pass_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
+  dermis_add_test(dermis_material_gl_tests LABEL gl
+    SOURCES gpu_material_gl_test.cpp
+    LIBRARIES dermis_final_reference dermis::egl dermis::import dermis::image
+    ONE_PROCESS)
+  target_include_directories(dermis_material_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
+  # Regenerate the committed images with: env DERMIS_UPDATE_GOLDEN=1 <build>/tests/plugin/dermis_golden_gl_tests
+  dermis_add_test(dermis_golden_gl_tests LABEL gl
+    SOURCES golden_gl_test.cpp
+    LIBRARIES dermis_final_reference dermis::egl dermis::image dermis::import
+    ONE_PROCESS)
+  target_include_directories(dermis_golden_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+  target_compile_definitions(dermis_golden_gl_tests PRIVATE DERMIS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+endif()
+
+# Dilation and Poisson-disc blur passes against their CPU references. They use the passes' classes directly.
+add_library(dermis_blur_test_support STATIC blur_reference.cpp light_texture_support.cpp)
+target_include_directories(dermis_blur_test_support PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_test_support)
+dermis_set_warnings(dermis_blur_test_support)
+
+dermis_add_test(dermis_dilation_gl_tests LABEL gl
+  SOURCES dilation_gl_test.cpp
+  LIBRARIES dermis_blur_test_support)
+dermis_add_test(dermis_blur_gl_tests LABEL gl
+  SOURCES blur_gl_test.cpp
+  LIBRARIES dermis_blur_test_support)
+
+# Shadows (ShadowPass, shadow_fit) and the texture-space lighting pass's features. Uses internal headers.
+dermis_add_test(dermis_shadow_gl_tests LABEL gl
+  SOURCES shadow_gl_test.cpp
+  LIBRARIES dermis_test_reference dermis::egl)
+target_include_directories(dermis_shadow_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+dermis_add_test(dermis_texture_light_features_gl_tests LABEL gl
+  SOURCES texture_light_features_gl_test.cpp
+  LIBRARIES dermis_test_reference dermis::egl)
+target_include_directories(dermis_texture_light_features_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
+# The final pass's recorded stream on the mock RHI (no GPU).
+dermis_add_test(dermis_final_pass_mock_tests LABEL unit
+  SOURCES final_pass_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)
+target_include_directories(dermis_final_pass_mock_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")

@@ -3,6 +3,8 @@
 #ifndef DERMIS_LIGHTS_GLSL
 #define DERMIS_LIGHTS_GLSL
 
+#include "include/dermis/math.glsl"
+
 #define DERMIS_MAX_LIGHTS 3
 
 struct DermisLight {
@@ -32,11 +34,28 @@ vec3 dermisDiffuseIrradiance(DermisLight light, vec3 surfacePosition, vec3 norma
   return incident * max(dot(normal, toLight), 0.0);
 }
 
-// A normal that is safe to use: the normalised input, or `fallback` where the input is zero or not finite.
-vec3 dermisSafeNormalize(vec3 v, vec3 fallback) {
-  float lengthSquared = dot(v, v);
-  return (lengthSquared > 1e-20 && !isinf(lengthSquared) && !isnan(lengthSquared)) ? v * inversesqrt(lengthSquared)
-                                                                                   : fallback;
+// Schlick's Fresnel reflectance for the cosine `cosTheta` (clamped to [0, 1]) and reflectance `f0` at normal
+// incidence.
+float dermisFresnelSchlick(float cosTheta, float f0) {
+  float m = 1.0 - clamp(cosTheta, 0.0, 1.0);
+  float m2 = m * m;
+  return f0 + (1.0 - f0) * (m2 * m2 * m);
+}
+
+// Forward scatter of ATI's Ruby-demo skin (texture-space lighting, GDC 2004): light from behind the skin, as the
+// camera sees it, shining through thin parts at the silhouette (ears, nostrils). With unit N, V (surface to
+// camera) and L (surface to light):
+//   scatter = strength * fresnelSchlick(N.V, f0) * max(0, dot(-V, L)) * incident radiance
+// The Fresnel factor keeps it to grazing views, max(0, -V.L) to lights behind the surface from the viewer; there is
+// no N.L, since the light crosses the skin rather than landing on it. N.V below 0 (texels facing away from the
+// camera, never seen directly) clamps to the grazing value, so the term is continuous across the silhouette where
+// the blur mixes both sides.
+vec3 dermisForwardScatter(DermisLight light, vec3 surfacePosition, vec3 normal, vec3 toView, float strength,
+                          float f0) {
+  vec3 toLight;
+  vec3 incident;
+  dermisLightIncidence(light, surfacePosition, toLight, incident);
+  return incident * (strength * dermisFresnelSchlick(dot(normal, toView), f0) * max(dot(-toView, toLight), 0.0));
 }
 
 #endif

@@ -1,0 +1,145 @@
+// dermis-bench: GPU time per pass of the embedded default head, across light-texture sizes, blur tap counts and
+// the compute and fragment blur. Times come from GPU timestamps; on llvmpipe they are meaningless, so take
+// figures from a real GPU. Links no image library, so it runs where only the GL driver is present.
+#include <charconv>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "dermis/default_scene.h"
+#include "dermis/integrations/egl_context.h"
+#include "dermis/renderer.h"
+#include "dermis/rhi/owned.h"
+
+namespace {
+
+using namespace dermis;
+
+struct Options {
+  uint32_t frames = 20;  // timed frames per configuration, after warm-up
+  std::vector<uint32_t> sizes{512, 1024, 2048};
+  std::vector<uint32_t> taps{8, 16, 32, 64};
+  uint32_t image = 1024;
+};
+
+Result<Options> parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto number = [&](uint32_t& out) -> Status {
+      if (i + 1 >= argc) return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, arg + " needs a value");
+      const std::string v = argv[++i];
+      auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+      if (ec != std::errc() || p != v.data() + v.size() || out == 0)
+        return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, arg + " '" + v + "' is not a positive number");
+      return okStatus();
+    };
+    uint32_t value = 0;
+    if (arg == "--frames") {
+      DERMIS_TRY(number(o.frames));
+    } else if (arg == "--size") {
+      DERMIS_TRY(number(value));
+      o.sizes = {value};
+    } else if (arg == "--taps") {
+      DERMIS_TRY(number(value));
+      o.taps = {value};
+    } else {
+      return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
+                       "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N])");
+    }
+  }
+  return o;
+}
+
+// Median per pass over timed frames.
+Result<std::map<std::string, double>> measure(rhi::Device& device, Renderer& renderer, const Camera& camera,
+                                              const std::vector<Light>& lights, const RenderSettings& settings,
+                                              const FrameTarget& target, uint32_t frames) {
+  std::map<std::string, std::vector<double>> samples;
+  for (uint32_t f = 0; f < frames + 3; ++f) {
+    DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
+    DERMIS_TRY(renderer.recordFrame(*list, camera, lights, settings, target));
+    DERMIS_TRY(device.submit(*list));
+    DERMIS_TRY(device.waitIdle());
+    DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer.lastTimings());
+    if (f < 3) continue;  // warm-up: pipelines, allocations, clocks
+    for (const PassTiming& t : timings) samples[t.pass].push_back(t.milliseconds);
+  }
+  std::map<std::string, double> medians;
+  for (auto& [pass, values] : samples) {
+    std::sort(values.begin(), values.end());
+    medians[pass] = values[values.size() / 2];
+  }
+  return medians;
+}
+
+Status run(const Options& options) {
+  DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, egl::createHeadlessGlDevice());
+  rhi::Device& device = *gl.device;
+  std::printf("device: %s | %s\n", device.info().name.c_str(), device.info().version.c_str());
+  const std::vector<Light> lights = makeDefaultLights();
+  const Material material = makeDefaultHeadMaterial();
+  const uint32_t w = options.image, h = options.image;
+  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture color,
+                          rhi::own(device, device.createTexture({w, h, 1, rhi::Format::RGBA16F,
+                                                                 rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled,
+                                                                 "bench.color"})));
+  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture depth,
+                          rhi::own(device, device.createTexture({w, h, 1, rhi::Format::D32F, rhi::TextureUsage::DepthTarget,
+                                                                 "bench.depth"})));
+  const FrameTarget target{color.get(), rhi::Format::RGBA16F, depth.get(), w, h, true, glm::vec4(0, 0, 0, 1)};
+  Camera camera;
+  camera.position = {0.12f, 0.03f, 0.6f};
+  camera.view = glm::lookAt(camera.position, glm::vec3(0.0f, -0.01f, 0.0f), glm::vec3(0, 1, 0));
+  camera.projection = glm::perspectiveRH_ZO(glm::radians(30.0f), 1.0f, 0.05f, 5.0f);
+
+  std::printf("%-6s %-9s %-5s %10s %10s %10s %10s %10s %10s\n", "size", "blur", "taps", "shadow", "light",
+              "dilation", "blur", "final", "total");
+  for (uint32_t size : options.sizes) {
+    DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
+    CharacterDesc character;
+    character.name = "head";
+    character.cage = makeDefaultHeadCage();
+    character.material = material;
+    character.lightTextureWidth = character.lightTextureHeight = size;
+    DERMIS_TRY(renderer->addCharacter(character));
+    for (auto implementation :
+         {RenderSettings::BlurImplementation::Compute, RenderSettings::BlurImplementation::Fragment}) {
+      for (uint32_t taps : options.taps) {
+        RenderSettings settings;
+        settings.timestamps = true;
+        settings.blurTaps = taps;
+        settings.blurImplementation = implementation;
+        settings.blurRadiusTexels = 12.0f * float(size) / 1024.0f;
+        DERMIS_ASSIGN_OR_RETURN(auto ms, measure(device, *renderer, camera, lights, settings, target, options.frames));
+        double total = 0;
+        for (auto& [pass, value] : ms) total += value;
+        std::printf("%-6u %-9s %-5u %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f\n", size,
+                    implementation == RenderSettings::BlurImplementation::Compute ? "compute" : "fragment", taps,
+                    ms["shadow"], ms["texture_light"], ms["dilation"], ms["blur"], ms["final"], total);
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::printf("(milliseconds, median of %u frames, GPU timestamps)\n", options.frames);
+  return okStatus();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto options = parse(argc, argv);
+  if (!options.ok()) {
+    std::fprintf(stderr, "dermis-bench: %s\n", options.error().describe().c_str());
+    return 2;
+  }
+  Status status = run(options.value());
+  if (!status.ok()) {
+    std::fprintf(stderr, "dermis-bench: error: %s\n", status.error().describe().c_str());
+    return 1;
+  }
+  return 0;
+}

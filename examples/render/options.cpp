@@ -1,0 +1,84 @@
+#include "options.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace dermis::render {
+namespace {
+
+Error optionError(std::string message) {
+  return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, std::move(message));
+}
+
+bool parseUnsigned(std::string_view text, uint32_t& out) {
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+bool parseExtent(const std::string& text, uint32_t& width, uint32_t& height) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return false;
+  return parseUnsigned(std::string_view(text).substr(0, x), width) &&
+         parseUnsigned(std::string_view(text).substr(x + 1), height);
+}
+
+}  // namespace
+
+const char* usage() {
+  return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
+         "                     [--flip-uv] [--material FILE.json] [--light-texture N]\n"
+         "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
+         "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default dermis-default.png\n"
+         "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
+         "  --scene FILE       a .gltf/.glb character; default: the embedded head (no file needed)\n"
+         "  --time SECONDS     animation time for skinned scenes; default 0\n"
+         "  --level L          subdivision level, 0..6; default 2\n"
+         "  --flip-uv          the asset stores UVs with a bottom-left origin (e.g. the Lee Perry-Smith head)\n"
+         "  --material FILE    Dermis material sidecar for the scene (see include/dermis/import/gltf.h)\n"
+         "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n";
+}
+
+Result<Options> parseOptions(const std::vector<std::string>& args) {
+  Options options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    auto value = [&]() -> Result<std::string> {
+      if (i + 1 >= args.size()) return optionError(arg + " needs a value");
+      return args[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      options.help = true;
+    } else if (arg == "--out") {
+      DERMIS_ASSIGN_OR_RETURN(options.out, value());
+    } else if (arg == "--scene") {
+      DERMIS_ASSIGN_OR_RETURN(options.scene, value());
+    } else if (arg == "--material") {
+      DERMIS_ASSIGN_OR_RETURN(options.material, value());
+    } else if (arg == "--flip-uv") {
+      options.flipUv = true;
+    } else if (arg == "--size") {
+      DERMIS_ASSIGN_OR_RETURN(std::string extent, value());
+      if (!parseExtent(extent, options.width, options.height) || options.width == 0 || options.height == 0 ||
+          options.width > 16384 || options.height > 16384)
+        return optionError("--size '" + extent + "' is not WxH with each side in 1..16384");
+    } else if (arg == "--level") {
+      DERMIS_ASSIGN_OR_RETURN(std::string level, value());
+      if (!parseUnsigned(level, options.level) || options.level > 6)
+        return optionError("--level '" + level + "' is not a whole number in 0..6");
+    } else if (arg == "--light-texture") {
+      DERMIS_ASSIGN_OR_RETURN(std::string size, value());
+      if (!parseUnsigned(size, options.lightTexture) || options.lightTexture < 16 || options.lightTexture > 8192)
+        return optionError("--light-texture '" + size + "' is not a whole number in 16..8192");
+    } else if (arg == "--time") {
+      DERMIS_ASSIGN_OR_RETURN(std::string time, value());
+      auto [ptr, ec] = std::from_chars(time.data(), time.data() + time.size(), options.time);
+      if (ec != std::errc() || ptr != time.data() + time.size() || !std::isfinite(options.time) || options.time < 0)
+        return optionError("--time '" + time + "' is not a number of seconds >= 0");
+    } else {
+      return optionError("unknown option '" + arg + "'");
+    }
+  }
+  return options;
+}
+
+}  // namespace dermis::render

@@ -1,0 +1,29 @@
+// Command-line options of dermis-render.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dermis/result.h"
+
+namespace dermis::render {
+
+struct Options {
+  std::string out = "dermis-default.png";
+  uint32_t width = 1024;
+  uint32_t height = 1024;
+  uint32_t level = 2;        // subdivision level
+  std::string scene;         // empty: the embedded default head
+  double time = 0.0;         // animation time, seconds
+  bool flipUv = false;       // the asset's UVs have a bottom-left origin
+  std::string material;      // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
+  uint32_t lightTexture = 1024;  // light-texture texels per side
+  bool help = false;
+};
+
+Result<Options> parseOptions(const std::vector<std::string>& args);
+const char* usage();
+
+}  // namespace dermis::render

@@ -1,0 +1,69 @@
+// What a host describes each frame: the camera, the settings, the target to draw into.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "dermis/rhi/handles.h"
+#include "dermis/rhi/format.h"
+
+namespace dermis {
+
+struct Camera {
+  glm::mat4 view{1.0f};
+  // Clip depth in [0, 1] (glm::perspectiveRH_ZO); Dermis flips y itself where the backend needs it.
+  glm::mat4 projection{1.0f};
+  glm::vec3 position{0.0f};  // world space, for specular and forward scatter
+};
+
+// Every switch a host may want to flip per frame. Features switched off are not recorded and their shader code
+// is compiled out.
+struct RenderSettings {
+  // Shadows from the key light (the first light with castsShadows).
+  bool shadows = true;
+  uint32_t shadowMapSize = 1024;
+  uint32_t shadowPcfTaps = 8;      // 1: one hardware-filtered lookup
+  float faceShadowFactor = 1.0f;   // 0: no shadow on the skin, 1: full shadow
+  // Subsurface approximation: dilation and the grow-able Poisson-disc blur of the light texture.
+  bool dilation = true;
+  bool blur = true;
+  uint32_t blurTaps = 16;                             // 8 to 64
+  float blurRadiusTexels = 12.0f;                     // red radius at blur size 1, in light-texture texels
+  // Red widest, blue narrowest: skin's diffuse transport lengths 3.67, 1.37, 0.68 mm (Jensen et al. 2001, Skin1).
+  glm::vec3 blurChannelScale{1.0f, 0.37f, 0.19f};
+  // Compute is the default: on the NVIDIA H100 measured so far it ran the blur faster than the fragment version
+  // (docs/performance.md); both produce the same texels.
+  enum class BlurImplementation : uint8_t { Compute, Fragment };
+  BlurImplementation blurImplementation = BlurImplementation::Compute;
+  float forwardScatter = 0.0f;  // strength of the fresnel * V.L term; 0 switches it off
+  // Final pass.
+  bool specular = true;
+  bool normalMap = true;
+  bool toneMap = false;  // true: ACES-fitted tone map into an RGBA8_SRGB target; false: linear HDR
+  bool timestamps = false;  // collect per-pass GPU times (Renderer::lastTimings)
+};
+
+// The host's colour and depth attachments for the final pass. Dermis transitions them to RenderTarget/DepthWrite
+// and leaves them in `finalState` / DepthWrite.
+struct FrameTarget {
+  rhi::TextureHandle color;  // RGBA16F (linear) or RGBA8_SRGB (toneMap)
+  rhi::Format colorFormat = rhi::Format::RGBA16F;
+  rhi::TextureHandle depth;  // D32F
+  uint32_t width = 0;
+  uint32_t height = 0;
+  bool clear = true;
+  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
+struct PassTiming {
+  std::string pass;  // e.g. "texture_light"
+  double milliseconds = 0.0;
+};
+
+// Intermediate textures a viewer can show.
+enum class DebugView : uint8_t { LightTexture, DilatedLight, BlurredLight, ShadowMap, BlurSizeMap };
+
+}  // namespace dermis

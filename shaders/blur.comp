@@ -1,0 +1,16 @@
+#version 450
+// The Poisson-disc blur in compute: one invocation per texel, stored into an RGBA16F storage texture. Gives the
+// values of blur.frag (the same kernel function).
+#include "include/dermis/blur.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(std140, binding = 0) uniform BlurParams { DermisBlurParams blur; };
+layout(binding = 1) uniform sampler2D dilatedLight;
+layout(rgba16f, binding = 2) writeonly uniform image2D blurredLight;
+
+void main() {
+  ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(texel, blur.size.xy))) return;
+  imageStore(blurredLight, texel, dermisPoissonBlur(dilatedLight, texel, blur));
+}

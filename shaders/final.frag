@@ -1,0 +1,54 @@
+#version 450
+// Final camera pass, fragment stage: blurred texture-space light times base colour, plus normal-mapped
+// Blinn-Phong specular. Defines (from FinalPass): DERMIS_SPECULAR, DERMIS_NORMAL_MAP (needs DERMIS_SPECULAR),
+// DERMIS_TONEMAP.
+#include "include/dermis/final_params.glsl"
+#include "include/dermis/math.glsl"
+#include "include/dermis/normal_map.glsl"
+#include "include/dermis/specular.glsl"
+#include "include/dermis/tonemap.glsl"
+
+layout(binding = 1) uniform sampler2D lightTexture;
+layout(binding = 2) uniform sampler2D baseColorMap;
+#ifdef DERMIS_SPECULAR
+layout(binding = 3) uniform sampler2D specularMap;
+#endif
+#ifdef DERMIS_NORMAL_MAP
+layout(binding = 4) uniform sampler2D normalMap;
+#endif
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 worldTangent;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  vec3 irradiance = texture(lightTexture, uv).rgb;
+  vec3 color = (texture(baseColorMap, uv) * params.baseColorFactor).rgb * irradiance;
+
+#ifdef DERMIS_SPECULAR
+  vec3 normal = dermisSafeNormalize(worldNormal, vec3(0.0, 0.0, 1.0));
+#ifdef DERMIS_NORMAL_MAP
+  vec3 tangentSpace =
+      dermisTangentSpaceNormal(texture(normalMap, uv).rg, params.specular.z, params.specular.w);
+  normal = dermisTangentToWorld(tangentSpace, normal, worldTangent);
+#endif
+  vec2 specularScale = texture(specularMap, uv).rg;
+  float exponent = max(1.0, params.specular.y * specularScale.g);
+  vec3 toView = dermisSafeNormalize(params.camera.xyz - worldPosition, normal);
+  vec3 specular = vec3(0.0);
+  for (int i = 0; i < params.lightInfo.x; ++i) {
+    vec3 light = dermisBlinnPhong(params.lights[i], worldPosition, normal, toView, exponent);
+    specular += i == params.lightInfo.y ? light * dermisSpecularShadow(irradiance) : light;
+  }
+  color += params.specular.x * specularScale.r * specular;
+#endif
+
+#ifdef DERMIS_TONEMAP
+  outColor = vec4(dermisTonemapAcesFit(color * params.camera.w), 1.0);
+#else
+  outColor = vec4(color, 1.0);
+#endif
+}

@@ -1,0 +1,174 @@
+#include "dermis/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/renderer_impl.h"
+
+namespace dermis {
+
+Error rendererError(MessageId id, std::string message) {
+  return makeError(ErrorCode::InvalidArgument, id, std::move(message));
+}
+
+Result<Character*> Renderer::Impl::find(CharacterId id) {
+  auto it = characters.find(id.value);
+  if (it == characters.end())
+    return rendererError(MessageId::RendererSettings,
+                         "no character with id " + std::to_string(id.value) + " (removed, or never added)");
+  return &it->second;
+}
+
+Result<const Character*> Renderer::Impl::find(CharacterId id) const {
+  DERMIS_ASSIGN_OR_RETURN(Character * character, const_cast<Impl*>(this)->find(id));
+  return character;
+}
+
+Result<const BlurPass*> Renderer::Impl::blurPass(BlurPass::Variant variant, uint32_t taps) {
+  const uint32_t key = uint32_t(variant) << 16 | taps;
+  if (auto it = blurPasses.find(key); it != blurPasses.end()) return &it->second;
+  BlurPass::Options options;
+  options.variant = variant;
+  options.taps = taps;
+  DERMIS_ASSIGN_OR_RETURN(BlurPass pass, BlurPass::create(*device, shaders, options));
+  return &blurPasses.emplace(key, std::move(pass)).first->second;
+}
+
+Result<const FinalPass*> Renderer::Impl::finalPass(const FinalPass::Config& config) {
+  const uint32_t key = uint32_t(config.output) | uint32_t(config.specular) << 2 | uint32_t(config.normalMap) << 3 |
+                       uint32_t(config.cullBackFaces) << 4;
+  if (auto it = finalPasses.find(key); it != finalPasses.end()) return &it->second;
+  DERMIS_ASSIGN_OR_RETURN(FinalPass pass, FinalPass::create(*device, shaders, config));
+  return &finalPasses.emplace(key, std::move(pass)).first->second;
+}
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create(rhi::Device& device, const RendererDesc& desc) {
+  auto impl = std::make_unique<Impl>(device, desc, ShaderCache(device));
+  DERMIS_ASSIGN_OR_RETURN(impl->textureLight, TextureLightPass::create(device, impl->shaders));
+  DERMIS_ASSIGN_OR_RETURN(impl->skinning, SkinningPass::create(device, impl->shaders));
+  DERMIS_ASSIGN_OR_RETURN(impl->refine, RefinePass::create(device, impl->shaders));
+  DERMIS_ASSIGN_OR_RETURN(impl->shadow, ShadowPass::create(device, impl->shaders));
+  DERMIS_ASSIGN_OR_RETURN(impl->dilation, DilationPass::create(device, impl->shaders));
+  for (TimingFrame& frame : impl->timing) {
+    DERMIS_ASSIGN_OR_RETURN(frame.pool, rhi::own(device, device.createTimestampPool(2 * kMaxTimedPasses)));
+  }
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
+  rhi::Device& device = *impl_->device;
+  const uint32_t maxSize = device.info().maxTextureSize;
+  for (uint32_t extent : {desc.lightTextureWidth, desc.lightTextureHeight})
+    if (extent == 0 || extent > maxSize)
+      return rendererError(MessageId::RendererSettings, "character '" + desc.name + "': light texture extent " +
+                                                            std::to_string(extent) + " is outside 1.." +
+                                                            std::to_string(maxSize));
+  DERMIS_TRY(validate(desc.material, device.info()));
+  Character character;
+  character.name = desc.name;
+  character.modelToWorld = desc.modelToWorld;
+  DERMIS_ASSIGN_OR_RETURN(character.geometry,
+                          CharacterGeometry::create(device, desc.cage, desc.subdivision, desc.jointCount, desc.name));
+  DERMIS_ASSIGN_OR_RETURN(character.material, GpuMaterial::upload(device, desc.material));
+  character.cagePositions = desc.cage.positions;
+  character.cageJoints = desc.cage.joints;
+  character.cageWeights = desc.cage.weights;
+  rhi::TextureDesc light{desc.lightTextureWidth, desc.lightTextureHeight, 1, TextureLightPass::kLightFormat,
+                         rhi::TextureUsage::Sampled | rhi::TextureUsage::RenderTarget | rhi::TextureUsage::CopySrc,
+                         desc.name + ".light"};
+  DERMIS_ASSIGN_OR_RETURN(character.light, rhi::own(device, device.createTexture(light)));
+  character.lightWidth = desc.lightTextureWidth;
+  character.lightHeight = desc.lightTextureHeight;
+  const CharacterId id{impl_->nextId++};
+  impl_->characters.emplace(id.value, std::move(character));
+  return id;
+}
+
+Status Renderer::removeCharacter(CharacterId id) {
+  DERMIS_TRY(impl_->find(id));
+  impl_->characters.erase(id.value);
+  return okStatus();
+}
+
+Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
+  DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(modelToWorld[c][r]))
+        return rendererError(MessageId::RendererSettings, "character '" + character->name + "': transform is not finite");
+  character->modelToWorld = modelToWorld;
+  return okStatus();
+}
+
+Status Renderer::setJointMatrices(CharacterId id, std::span<const glm::mat4> jointMatrices) {
+  DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
+  if (jointMatrices.size() != character->geometry.jointCount())
+    return rendererError(MessageId::RendererSettings,
+                         "character '" + character->name + "': " + std::to_string(jointMatrices.size()) +
+                             " joint matrices for a skin of " + std::to_string(character->geometry.jointCount()));
+  for (size_t j = 0; j < jointMatrices.size(); ++j)
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!std::isfinite(jointMatrices[j][c][r]))
+          return rendererError(MessageId::RendererSettings, "character '" + character->name + "': joint matrix " +
+                                                                std::to_string(j) + " is not finite");
+  character->jointMatrices.assign(jointMatrices.begin(), jointMatrices.end());
+  return okStatus();
+}
+
+Result<rhi::TextureHandle> Renderer::lightTexture(CharacterId id) const {
+  DERMIS_ASSIGN_OR_RETURN(const Character* character, impl_->find(id));
+  return character->light.get();
+}
+
+Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView view) const {
+  DERMIS_ASSIGN_OR_RETURN(const Character* c, impl_->find(id));
+  auto missing = [&](const char* what) {
+    return rendererError(MessageId::RendererResource,
+                         "character '" + c->name + "': the last frame produced no " + what);
+  };
+  switch (view) {
+    case DebugView::LightTexture:
+      return DebugTexture{c->light.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
+    case DebugView::DilatedLight:
+      if (!c->frameHadDilation) return missing("dilated light texture (dilation off)");
+      return DebugTexture{c->dilated.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
+    case DebugView::BlurredLight:
+      if (!c->frameHadBlur) return missing("blurred light texture (blur off)");
+      return DebugTexture{c->blurred.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
+    case DebugView::ShadowMap:
+      if (!c->frameHadShadow) return missing("shadow map (shadows off, or no light casts shadows)");
+      return DebugTexture{c->shadowMap.get(), ShadowPass::kDepthFormat, c->shadowMapSize, c->shadowMapSize};
+    case DebugView::BlurSizeMap:
+      return DebugTexture{c->material.blurSize.get(), GpuMaterial::kBlurSizeFormat, c->material.blurSizeWidth,
+                          c->material.blurSizeHeight};
+  }
+  return missing("such view");
+}
+
+Result<std::vector<PassTiming>> Renderer::lastTimings() {
+  // Newest first: the frame recorded last, else the one before it.
+  for (uint32_t age = 0; age < impl_->timing.size(); ++age) {
+    const uint32_t slot = (impl_->timingSlot + uint32_t(impl_->timing.size()) - 1 - age) % uint32_t(impl_->timing.size());
+    TimingFrame& frame = impl_->timing[slot];
+    if (!frame.recorded || frame.passes.empty()) continue;
+    auto stamps = impl_->device->readTimestamps(frame.pool.get(), 0, uint32_t(2 * frame.passes.size()));
+    if (!stamps.ok()) continue;
+    std::vector<PassTiming> timings;
+    for (size_t p = 0; p < frame.passes.size(); ++p) {
+      const double ms = double(stamps.value()[2 * p + 1] - stamps.value()[2 * p]) * 1e-6;
+      auto same = std::find_if(timings.begin(), timings.end(), [&](const PassTiming& t) { return t.pass == frame.passes[p]; });
+      if (same != timings.end())
+        same->milliseconds += ms;
+      else
+        timings.push_back({frame.passes[p], ms});
+    }
+    return timings;
+  }
+  return std::vector<PassTiming>{};
+}
+
+}  // namespace dermis

@@ -1,0 +1,61 @@
+// The renderer's state, shared by renderer.cpp (characters, queries) and frame.cpp (recording a frame).
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/character.h"
+#include "core/shader_cache.h"
+#include "dermis/renderer.h"
+#include "passes/blur_pass.h"
+#include "passes/dilation_pass.h"
+#include "passes/final_pass.h"
+#include "passes/refine_pass.h"
+#include "passes/shadow_pass.h"
+#include "passes/skinning_pass.h"
+#include "passes/texture_light_pass.h"
+
+namespace dermis {
+
+inline constexpr uint32_t kMaxTimedPasses = 64;
+
+// Timestamps of one recorded frame: a query pool and the pass each begin/end pair belongs to.
+struct TimingFrame {
+  rhi::OwnedQueryPool pool;
+  std::vector<std::string> passes;  // pass i wrote queries 2i and 2i+1
+  bool recorded = false;
+};
+
+struct Renderer::Impl {
+  rhi::Device* device = nullptr;
+  RendererDesc desc;
+  ShaderCache shaders;
+  TextureLightPass textureLight;
+  SkinningPass skinning;
+  RefinePass refine;
+  ShadowPass shadow;
+  DilationPass dilation;
+  // Passes whose pipelines depend on settings, created the first time a frame asks for that configuration.
+  std::map<uint32_t, BlurPass> blurPasses;    // key: blurKey()
+  std::map<uint32_t, FinalPass> finalPasses;  // key: finalKey()
+  std::map<uint32_t, Character> characters;
+  uint32_t nextId = 1;
+
+  std::array<TimingFrame, 2> timing;  // alternate, so one frame's queries can be read while the next records
+  uint32_t timingSlot = 0;
+
+  Impl(rhi::Device& d, const RendererDesc& rd, ShaderCache&& cache)
+      : device(&d), desc(rd), shaders(std::move(cache)) {}
+
+  Result<Character*> find(CharacterId id);
+  Result<const Character*> find(CharacterId id) const;
+  Result<const BlurPass*> blurPass(BlurPass::Variant variant, uint32_t taps);
+  Result<const FinalPass*> finalPass(const FinalPass::Config& config);
+};
+
+Error rendererError(MessageId id, std::string message);
+
+}  // namespace dermis

@@ -1,0 +1,103 @@
+#include "passes/blur_pass.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/poisson_disc.h"
+#include "passes/compute_pass.h"
+
+namespace dermis {
+namespace {
+
+enum Binding : uint32_t { kParams = 0, kSource = 1, kTarget = 2 };
+constexpr uint32_t kTile = 8;  // local_size_x and _y of blur.comp
+static_assert(sizeof(gpu::BlurUniforms::taps) / sizeof(glm::vec4) == kMaxPoissonTaps);
+
+Result<rhi::OwnedPipeline> createFragmentPipeline(rhi::Device& device, ShaderCache& shaders) {
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle vertex, shaders.get("fullscreen.vert"));
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("blur.frag"));
+  rhi::GraphicsPipelineDesc desc;
+  desc.vertexShader = vertex;
+  desc.fragmentShader = fragment;
+  desc.colorFormats = {rhi::Format::RGBA16F};
+  desc.bindings = {{kParams, rhi::BindingType::UniformBuffer, rhi::StageFlags::Fragment},
+                   {kSource, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment}};
+  desc.debugName = "dermis.blur.frag";
+  return rhi::own(device, device.createGraphicsPipeline(desc));
+}
+
+}  // namespace
+
+Result<BlurPass> BlurPass::create(rhi::Device& device, ShaderCache& shaders, const Options& options) {
+  if (!isPoissonTapCount(options.taps))
+    return makeError(
+        ErrorCode::InvalidArgument, MessageId::RendererSettings,
+        "blur: " + std::to_string(options.taps) + " taps; the Poisson-disc tables have 8, 16, 32 or 64");
+  BlurPass pass;
+  pass.options_ = options;
+  const std::span<const PoissonTap> taps = poissonDisc(options.taps);
+  for (size_t i = 0; i < taps.size(); ++i)
+    pass.table_.taps[i] = glm::vec4(taps[i].offset, taps[i].weight, 0.0f);
+  pass.table_.options = glm::ivec4(0, 0, int(taps.size()), options.rotate ? 1 : 0);
+
+  if (options.variant == Variant::Compute) {
+    using rhi::BindingType;
+    DERMIS_ASSIGN_OR_RETURN(pass.pipeline_, createComputePipeline(device, shaders, "blur.comp",
+                                                                  {{kParams, BindingType::UniformBuffer},
+                                                                   {kSource, BindingType::SampledTexture},
+                                                                   {kTarget, BindingType::StorageTexture}}));
+  } else {
+    DERMIS_ASSIGN_OR_RETURN(pass.pipeline_, createFragmentPipeline(device, shaders));
+  }
+  // The kernel reads with textureGather and texelFetch only, so the filter never applies; clamp-to-edge does.
+  rhi::SamplerDesc sampler;
+  sampler.minFilter = sampler.magFilter = sampler.mipFilter = rhi::Filter::Nearest;
+  sampler.addressU = sampler.addressV = rhi::AddressMode::ClampToEdge;
+  sampler.debugName = "dermis.blur";
+  DERMIS_ASSIGN_OR_RETURN(pass.sampler_, rhi::own(device, device.createSampler(sampler)));
+  return pass;
+}
+
+void BlurPass::record(rhi::CommandList& list, const Inputs& inputs) const {
+  gpu::BlurUniforms uniforms = table_;
+  const float maxRadius = std::max(inputs.maxRadiusTexels, 0.0f);  // NaN included
+  uniforms.radius = glm::vec4(maxRadius * inputs.channelScale, maxRadius);
+  uniforms.options.x = int(inputs.width);
+  uniforms.options.y = int(inputs.height);
+
+  rhi::ScopedDebugLabel label(list, "dermis.blur");
+  list.transition(inputs.source, rhi::ResourceState::ShaderRead);
+  if (options_.variant == Variant::Compute)
+    recordCompute(list, inputs, uniforms);
+  else
+    recordFragment(list, inputs, uniforms);
+  list.transition(inputs.target, rhi::ResourceState::ShaderRead);
+}
+
+void BlurPass::recordCompute(rhi::CommandList& list, const Inputs& inputs,
+                             const gpu::BlurUniforms& uniforms) const {
+  list.transition(inputs.target, rhi::ResourceState::ShaderWrite);
+  list.bindPipeline(pipeline_.get());
+  list.pushUniforms(kParams, uniforms);
+  list.bindTexture(kSource, inputs.source, sampler_.get());
+  list.bindStorageTexture(kTarget, inputs.target);
+  list.dispatch((inputs.width + kTile - 1) / kTile, (inputs.height + kTile - 1) / kTile);
+}
+
+void BlurPass::recordFragment(rhi::CommandList& list, const Inputs& inputs,
+                              const gpu::BlurUniforms& uniforms) const {
+  list.transition(inputs.target, rhi::ResourceState::RenderTarget);
+  rhi::RenderPassDesc pass;
+  // Every texel is written, so the old contents need not be loaded.
+  pass.colors.push_back({inputs.target, 0, rhi::LoadOp::DontCare, rhi::StoreOp::Store, {0, 0, 0, 0}});
+  pass.debugName = "dermis.blur";
+  list.beginRenderPass(pass);
+  list.setViewport({0, 0, float(inputs.width), float(inputs.height), 0, 1});
+  list.bindPipeline(pipeline_.get());
+  list.pushUniforms(kParams, uniforms);
+  list.bindTexture(kSource, inputs.source, sampler_.get());
+  list.draw(3);
+  list.endRenderPass();
+}
+
+}  // namespace dermis

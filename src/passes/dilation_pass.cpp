@@ -1,0 +1,112 @@
+#include "passes/dilation_pass.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "core/gpu_types.h"
+#include "passes/compute_pass.h"
+
+namespace dermis {
+namespace {
+
+enum Binding : uint32_t { kParams = 0, kFirst = 1, kSecond = 2, kThird = 3 };
+constexpr uint32_t kTile = 8;  // local_size_x and _y of the dilate_*.comp shaders
+// Seeds are x | y << 16 with 0xFFFFFFFF for none (dilate_seed.comp), so a side must stay below 0xFFFF.
+constexpr uint32_t kMaxSide = 0xFFFF;
+
+void dispatchTexels(rhi::CommandList& list, uint32_t width, uint32_t height) {
+  list.dispatch((width + kTile - 1) / kTile, (height + kTile - 1) / kTile);
+}
+
+}  // namespace
+
+Result<DilationPass> DilationPass::create(rhi::Device& device, ShaderCache& shaders) {
+  using rhi::BindingType;
+  DilationPass pass;
+  DERMIS_ASSIGN_OR_RETURN(pass.seed_, createComputePipeline(device, shaders, "dilate_seed.comp",
+                                                            {{kParams, BindingType::UniformBuffer},
+                                                             {kFirst, BindingType::SampledTexture},
+                                                             {kSecond, BindingType::StorageBuffer}}));
+  DERMIS_ASSIGN_OR_RETURN(pass.jump_, createComputePipeline(device, shaders, "dilate_jump.comp",
+                                                            {{kParams, BindingType::UniformBuffer},
+                                                             {kFirst, BindingType::StorageBuffer},
+                                                             {kSecond, BindingType::StorageBuffer}}));
+  DERMIS_ASSIGN_OR_RETURN(pass.resolve_, createComputePipeline(device, shaders, "dilate_resolve.comp",
+                                                               {{kParams, BindingType::UniformBuffer},
+                                                                {kFirst, BindingType::SampledTexture},
+                                                                {kSecond, BindingType::StorageBuffer},
+                                                                {kThird, BindingType::StorageTexture}}));
+  rhi::SamplerDesc sampler;  // texelFetch only; filtering and addressing never apply
+  sampler.minFilter = sampler.magFilter = sampler.mipFilter = rhi::Filter::Nearest;
+  sampler.debugName = "dermis.dilation";
+  DERMIS_ASSIGN_OR_RETURN(pass.sampler_, rhi::own(device, device.createSampler(sampler)));
+  return pass;
+}
+
+Result<DilationPass::SeedBuffers> DilationPass::createSeedBuffers(rhi::Device& device, uint32_t width,
+                                                                  uint32_t height, const std::string& name) {
+  if (width >= kMaxSide || height >= kMaxSide)
+    return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
+                     "dilation '" + name + "': " + std::to_string(width) + "x" + std::to_string(height) +
+                         " texels; seeds address at most 65534 a side");
+  const uint64_t bytes = uint64_t(width) * height * sizeof(uint32_t);
+  SeedBuffers buffers;
+  DERMIS_ASSIGN_OR_RETURN(
+      buffers.ping,
+      rhi::own(device, device.createBuffer({bytes, rhi::BufferUsage::Storage, name + ".seeds.ping"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      buffers.pong,
+      rhi::own(device, device.createBuffer({bytes, rhi::BufferUsage::Storage, name + ".seeds.pong"})));
+  return buffers;
+}
+
+uint32_t DilationPass::firstStep(uint32_t bandTexels, uint32_t width, uint32_t height) {
+  // A band wider than the texture reaches no farther than one as wide as the texture.
+  const uint32_t band = std::min(bandTexels, std::max(width, height));
+  return band == 0 ? 0 : std::bit_ceil(band);
+}
+
+uint32_t DilationPass::fillRadius(uint32_t bandTexels, uint32_t width, uint32_t height) {
+  // No texel is farther than width + height from a chart texel.
+  return bandTexels == 0 ? 0 : std::min(bandTexels, width + height) + 1;
+}
+
+void DilationPass::record(rhi::CommandList& list, const Inputs& inputs) const {
+  rhi::ScopedDebugLabel label(list, "dermis.dilation");
+  gpu::DilationUniforms uniforms{{inputs.width, inputs.height, 0, 0}};
+  list.transition(inputs.source, rhi::ResourceState::ShaderRead);
+
+  list.transition(inputs.seedsPing, rhi::ResourceState::ShaderWrite);
+  list.bindPipeline(seed_.get());
+  list.pushUniforms(kParams, uniforms);
+  list.bindTexture(kFirst, inputs.source, sampler_.get());
+  list.bindStorageBuffer(kSecond, inputs.seedsPing);
+  dispatchTexels(list, inputs.width, inputs.height);
+  list.transition(inputs.seedsPing, rhi::ResourceState::ShaderRead);
+
+  rhi::BufferHandle current = inputs.seedsPing, next = inputs.seedsPong;
+  list.transition(next, rhi::ResourceState::ShaderRead);  // so both buffers end in ShaderRead, rounds or none
+  for (uint32_t step = firstStep(inputs.bandTexels, inputs.width, inputs.height); step > 0; step /= 2) {
+    uniforms.sizeAndStep.z = step;
+    list.transition(next, rhi::ResourceState::ShaderWrite);
+    list.bindPipeline(jump_.get());
+    list.pushUniforms(kParams, uniforms);
+    list.bindStorageBuffer(kFirst, current);
+    list.bindStorageBuffer(kSecond, next);
+    dispatchTexels(list, inputs.width, inputs.height);
+    list.transition(next, rhi::ResourceState::ShaderRead);
+    std::swap(current, next);
+  }
+
+  list.transition(inputs.target, rhi::ResourceState::ShaderWrite);
+  list.bindPipeline(resolve_.get());
+  uniforms.sizeAndStep.z = fillRadius(inputs.bandTexels, inputs.width, inputs.height);
+  list.pushUniforms(kParams, uniforms);
+  list.bindTexture(kFirst, inputs.source, sampler_.get());
+  list.bindStorageBuffer(kSecond, current);
+  list.bindStorageTexture(kThird, inputs.target);
+  dispatchTexels(list, inputs.width, inputs.height);
+  list.transition(inputs.target, rhi::ResourceState::ShaderRead);
+}
+
+}  // namespace dermis

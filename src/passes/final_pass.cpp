@@ -1,0 +1,136 @@
+#include "passes/final_pass.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/gpu_types.h"
+
+namespace dermis {
+
+namespace {
+// The bindings of final_params.glsl and final.frag.
+constexpr uint32_t kParamsBinding = 0;
+constexpr uint32_t kLightBinding = 1;
+constexpr uint32_t kBaseColorBinding = 2;
+constexpr uint32_t kSpecularBinding = 3;
+constexpr uint32_t kNormalBinding = 4;
+
+int keyLightIndex(std::span<const Light> lights, size_t count) {
+  for (size_t i = 0; i < count; ++i)
+    if (lights[i].castsShadows) return int(i);
+  return -1;
+}
+}  // namespace
+
+rhi::Format FinalPass::colorFormat(Output output) {
+  return output == Output::ToneMappedSrgb ? rhi::Format::RGBA8_SRGB : rhi::Format::RGBA16F;
+}
+
+FinalPass::Config FinalPass::configFor(const GpuMaterial& material, Output output) {
+  Config config;
+  config.output = output;
+  config.specular = material.specularIntensity > 0.0f;
+  config.normalMap = config.specular && material.hasNormalMap;
+  return config;
+}
+
+Result<FinalPass> FinalPass::create(rhi::Device& device, ShaderCache& shaders, const Config& config) {
+  std::vector<std::string> defines;
+  if (config.specular) defines.push_back("DERMIS_SPECULAR 1");
+  if (config.specular && config.normalMap) defines.push_back("DERMIS_NORMAL_MAP 1");
+  if (config.output == Output::ToneMappedSrgb) defines.push_back("DERMIS_TONEMAP 1");
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle vertex, shaders.get("final.vert"));
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("final.frag", defines));
+
+  rhi::GraphicsPipelineDesc desc;
+  desc.vertexShader = vertex;
+  desc.fragmentShader = fragment;
+  describeVertexLayout(desc.vertexBuffers, desc.vertexAttributes);
+  desc.raster.cull = config.cullBackFaces ? rhi::CullMode::Back : rhi::CullMode::None;
+  desc.raster.frontFace = rhi::FrontFace::CounterClockwise;
+  desc.depth = {true, true, rhi::CompareOp::Less};
+  desc.colorFormats = {colorFormat(config.output)};
+  desc.depthFormat = kDepthFormat;
+  desc.bindings = {{kParamsBinding, rhi::BindingType::UniformBuffer, rhi::StageFlags::Graphics},
+                   {kLightBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment},
+                   {kBaseColorBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment}};
+  if (config.specular)
+    desc.bindings.push_back({kSpecularBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
+  if (config.specular && config.normalMap)
+    desc.bindings.push_back({kNormalBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
+  desc.debugName = "dermis.final";
+
+  FinalPass pass;
+  pass.config_ = config;
+  pass.clipYSign_ = device.info().originTopLeft ? -1.0f : 1.0f;
+  DERMIS_ASSIGN_OR_RETURN(pass.pipeline_, rhi::own(device, device.createGraphicsPipeline(desc)));
+
+  // The light texture has one level and is sampled at texel rate or below; clamping keeps chart texels at the
+  // texture's border from blending with the opposite edge.
+  rhi::SamplerDesc light;
+  light.mipFilter = rhi::Filter::Nearest;
+  light.debugName = "dermis.final.light";
+  DERMIS_ASSIGN_OR_RETURN(pass.lightSampler_, rhi::own(device, device.createSampler(light)));
+  rhi::SamplerDesc material;
+  material.addressU = material.addressV = rhi::AddressMode::Repeat;
+  material.maxAnisotropy = config.maxAnisotropy;
+  material.debugName = "dermis.final.material";
+  DERMIS_ASSIGN_OR_RETURN(pass.materialSampler_, rhi::own(device, device.createSampler(material)));
+  return pass;
+}
+
+void FinalPass::record(rhi::CommandList& list, const Inputs& inputs) const {
+  const GpuMaterial& material = *inputs.material;
+  const size_t lightCount = std::min<size_t>(inputs.lights.size(), kMaxLights);
+  gpu::FinalUniforms uniforms{};
+  uniforms.model = inputs.modelToWorld;
+  uniforms.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(inputs.modelToWorld))));
+  uniforms.viewProjection = inputs.viewProjection;
+  uniforms.camera = glm::vec4(inputs.cameraPosition, inputs.exposure);
+  uniforms.baseColorFactor = material.baseColorFactor;
+  uniforms.specular = glm::vec4(material.specularIntensity, material.specularExponent, material.normalScale,
+                                material.normalGreen == NormalGreen::PlusV ? 1.0f : -1.0f);
+  uniforms.lightInfo =
+      glm::ivec4(int(lightCount), keyLightIndex(inputs.lights, lightCount), int(clipYSign_), 0);
+  for (size_t i = 0; i < lightCount; ++i) uniforms.lights[i] = gpu::toGpu(inputs.lights[i]);
+
+  rhi::ScopedDebugLabel label(list, "dermis.final");
+  list.transition(inputs.mesh->vertices.get(), rhi::ResourceState::VertexBuffer);
+  list.transition(inputs.mesh->indices.get(), rhi::ResourceState::IndexBuffer);
+  list.transition(inputs.blurredLight, rhi::ResourceState::ShaderRead);
+  list.transition(material.baseColor.get(), rhi::ResourceState::ShaderRead);
+  if (config_.specular) list.transition(material.specular.get(), rhi::ResourceState::ShaderRead);
+  if (config_.specular && config_.normalMap)
+    list.transition(material.normal.get(), rhi::ResourceState::ShaderRead);
+  list.transition(inputs.colorTarget, rhi::ResourceState::RenderTarget);
+  list.transition(inputs.depthTarget, rhi::ResourceState::DepthWrite);
+
+  rhi::RenderPassDesc pass;
+  rhi::ColorAttachment color{inputs.colorTarget,
+                             0,
+                             inputs.clearColor ? rhi::LoadOp::Clear : rhi::LoadOp::Load,
+                             rhi::StoreOp::Store,
+                             {}};
+  for (int c = 0; c < 4; ++c) color.clearColor[c] = inputs.clearColorValue[c];
+  pass.colors.push_back(color);
+  pass.depth = {inputs.depthTarget, inputs.clearDepth ? rhi::LoadOp::Clear : rhi::LoadOp::Load,
+                rhi::StoreOp::Store, 1.0f};
+  pass.debugName = "dermis.final";
+  list.beginRenderPass(pass);
+  list.setViewport({0, 0, float(inputs.width), float(inputs.height), 0, 1});
+  list.bindPipeline(pipeline_.get());
+  list.bindVertexBuffer(0, inputs.mesh->vertices.get());
+  list.bindIndexBuffer(inputs.mesh->indices.get(), rhi::IndexType::UInt32);
+  list.pushUniforms(kParamsBinding, uniforms);
+  list.bindTexture(kLightBinding, inputs.blurredLight, lightSampler_.get());
+  list.bindTexture(kBaseColorBinding, material.baseColor.get(), materialSampler_.get());
+  if (config_.specular) list.bindTexture(kSpecularBinding, material.specular.get(), materialSampler_.get());
+  if (config_.specular && config_.normalMap)
+    list.bindTexture(kNormalBinding, material.normal.get(), materialSampler_.get());
+  list.drawIndexed(inputs.mesh->indexCount);
+  list.endRenderPass();
+  list.transition(inputs.colorTarget, rhi::ResourceState::ShaderRead);
+}
+
+}  // namespace dermis

@@ -1,0 +1,169 @@
+#include "passes/texture_light_pass.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/gpu_types.h"
+
+namespace dermis {
+
+namespace {
+// The bindings of texture_light_params.glsl and texture_light.frag.
+constexpr uint32_t kParamsBinding = 0;
+constexpr uint32_t kShadowMapBinding = 1;
+constexpr uint32_t kBlurSizeMapBinding = 2;
+
+int keyLightIndex(std::span<const Light> lights, size_t count) {
+  for (size_t i = 0; i < count; ++i)
+    if (lights[i].castsShadows) return int(i);
+  return -1;
+}
+
+// The smallest of kPcfTapCounts >= taps (the largest for more).
+uint32_t supportedTaps(uint32_t taps) {
+  for (uint32_t count : TextureLightPass::kPcfTapCounts)
+    if (count >= taps) return count;
+  return TextureLightPass::kPcfTapCounts.back();
+}
+
+uint32_t tapIndex(uint32_t taps) {
+  const auto& counts = TextureLightPass::kPcfTapCounts;
+  return uint32_t(std::find(counts.begin(), counts.end(), supportedTaps(taps)) - counts.begin());
+}
+
+// x in [lo, hi]; NaN gives lo.
+float clampOrLow(float x, float lo, float hi) {
+  return x >= lo ? std::min(x, hi) : lo;
+}
+
+std::string variantName(TextureLightPass::Features features) {
+  std::string name = "dermis.texture_light";
+  if (features.shadows) name += "+shadows";
+  if (features.forwardScatter) name += "+scatter";
+  if (features.blurSizeMap) name += "+blur_size_map";
+  if (features.shadows && supportedTaps(features.pcfTaps) > 1)
+    name += "+pcf" + std::to_string(supportedTaps(features.pcfTaps));
+  return name;
+}
+
+}  // namespace
+
+uint32_t TextureLightPass::Features::index() const {
+  const uint32_t bits = uint32_t(shadows) | uint32_t(forwardScatter) << 1 | uint32_t(blurSizeMap) << 2;
+  return bits + 8 * (shadows ? tapIndex(pcfTaps) : 0);
+}
+
+Result<TextureLightPass> TextureLightPass::create(rhi::Device& device, ShaderCache& shaders) {
+  TextureLightPass pass;
+  DERMIS_TRY(pass.prepare(device, shaders, Features{}));
+  // Outside the map (which the fit makes hold the whole character) reads as depth 1, lit.
+  rhi::SamplerDesc shadow;
+  shadow.mipFilter = rhi::Filter::Nearest;
+  shadow.addressU = shadow.addressV = rhi::AddressMode::ClampToBorder;
+  shadow.border = rhi::BorderColor::OpaqueWhite;
+  shadow.compareEnable = true;
+  shadow.compare = rhi::CompareOp::LessEqual;  // 1 where the reference is not beyond the stored depth
+  shadow.debugName = "dermis.texture_light.shadow";
+  DERMIS_ASSIGN_OR_RETURN(pass.shadowSampler_, rhi::own(device, device.createSampler(shadow)));
+  rhi::SamplerDesc blurSize;
+  blurSize.debugName = "dermis.texture_light.blur_size_linear";
+  DERMIS_ASSIGN_OR_RETURN(pass.blurSizeLinear_, rhi::own(device, device.createSampler(blurSize)));
+  blurSize.minFilter = blurSize.magFilter = blurSize.mipFilter = rhi::Filter::Nearest;
+  blurSize.debugName = "dermis.texture_light.blur_size_nearest";
+  DERMIS_ASSIGN_OR_RETURN(pass.blurSizeNearest_, rhi::own(device, device.createSampler(blurSize)));
+  return pass;
+}
+
+TextureLightPass::Features TextureLightPass::featuresOf(const Inputs& inputs) {
+  const size_t lightCount = std::min<size_t>(inputs.lights.size(), kMaxLights);
+  Features features;
+  features.shadows = !inputs.shadow.map.isNull() && keyLightIndex(inputs.lights, lightCount) >= 0;
+  features.forwardScatter = inputs.scatterStrength > 0.0f;
+  features.blurSizeMap = !inputs.blurSizeMap.isNull();
+  features.pcfTaps = features.shadows ? supportedTaps(inputs.shadow.pcfTaps) : 1;
+  return features;
+}
+
+Status TextureLightPass::prepare(rhi::Device& device, ShaderCache& shaders, Features features) {
+  rhi::OwnedPipeline& slot = pipelines_[features.index()];
+  if (slot) return okStatus();
+  std::vector<std::string> defines;
+  if (features.shadows) {
+    defines.push_back("DERMIS_SHADOWS 1");
+    defines.push_back("DERMIS_PCF_TAPS " + std::to_string(supportedTaps(features.pcfTaps)));
+  }
+  if (features.forwardScatter) defines.push_back("DERMIS_FORWARD_SCATTER 1");
+  if (features.blurSizeMap) defines.push_back("DERMIS_BLUR_SIZE_MAP 1");
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle vertex, shaders.get("texture_light.vert"));
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("texture_light.frag", defines));
+  rhi::GraphicsPipelineDesc desc;
+  desc.vertexShader = vertex;
+  desc.fragmentShader = fragment;
+  describeVertexLayout(desc.vertexBuffers, desc.vertexAttributes);
+  // UV charts may be mirrored, so both windings in UV space must rasterise.
+  desc.raster.cull = rhi::CullMode::None;
+  desc.colorFormats = {kLightFormat};
+  desc.bindings = {{kParamsBinding, rhi::BindingType::UniformBuffer, rhi::StageFlags::Graphics}};
+  if (features.shadows)
+    desc.bindings.push_back({kShadowMapBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
+  if (features.blurSizeMap)
+    desc.bindings.push_back(
+        {kBlurSizeMapBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
+  desc.debugName = variantName(features);
+  DERMIS_ASSIGN_OR_RETURN(slot, rhi::own(device, device.createGraphicsPipeline(desc)));
+  return okStatus();
+}
+
+void TextureLightPass::record(rhi::CommandList& list, const Inputs& inputs) const {
+  const Features features = featuresOf(inputs);
+  const size_t lightCount = std::min<size_t>(inputs.lights.size(), kMaxLights);
+  gpu::TextureLightUniforms uniforms{};
+  uniforms.model = inputs.modelToWorld;
+  uniforms.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(inputs.modelToWorld))));
+  for (size_t i = 0; i < lightCount; ++i) uniforms.lights[i] = gpu::toGpu(inputs.lights[i]);
+  uniforms.lightCount = glm::ivec4(int(lightCount), 0, 0, 0);
+  uniforms.cameraPosition = glm::vec4(inputs.cameraPosition, 1.0f);
+  uniforms.scatter = glm::vec4(inputs.scatterStrength, inputs.scatterF0, 0.0f, 0.0f);
+  uniforms.blurSize = glm::vec4(inputs.blurSizeScale, 0.0f, 0.0f, 0.0f);
+  uniforms.options = glm::ivec4(keyLightIndex(inputs.lights, lightCount), 0, 0, 0);
+  if (features.shadows) {
+    const Shadow& shadow = inputs.shadow;
+    const float size = float(std::max(shadow.size, 1u));
+    uniforms.shadowViewProjection = shadow.projection.viewProjection();
+    // One texel spans 2 / size in NDC x; NDC x = P[0][0] x_view / w for both the orthographic (w = 1) and the
+    // perspective fit, so its world size at a point is 2 w / (size P[0][0]).
+    const float texelPerW = 2.0f / (size * shadow.projection.projection[0][0]);
+    uniforms.shadow =
+        glm::vec4(texelPerW, clampOrLow(shadow.normalOffsetTexels, 0.0f, 1e6f),
+                  clampOrLow(shadow.depthBias, 0.0f, 1.0f), clampOrLow(shadow.faceShadowFactor, 0.0f, 1.0f));
+    uniforms.shadowFilter =
+        glm::vec4(clampOrLow(shadow.pcfRadiusTexels, 0.0f, 1e6f) / size, 0.0f, 0.0f, 0.0f);
+  }
+
+  rhi::ScopedDebugLabel label(list, variantName(features));
+  list.transition(inputs.mesh->vertices.get(), rhi::ResourceState::VertexBuffer);
+  list.transition(inputs.mesh->indices.get(), rhi::ResourceState::IndexBuffer);
+  if (features.shadows) list.transition(inputs.shadow.map, rhi::ResourceState::ShaderRead);
+  if (features.blurSizeMap) list.transition(inputs.blurSizeMap, rhi::ResourceState::ShaderRead);
+  list.transition(inputs.target, rhi::ResourceState::RenderTarget);
+  rhi::RenderPassDesc pass;
+  pass.colors.push_back({inputs.target, 0, rhi::LoadOp::Clear, rhi::StoreOp::Store, {0, 0, 0, 0}});
+  pass.debugName = "dermis.texture_light";
+  list.beginRenderPass(pass);
+  list.setViewport({0, 0, float(inputs.width), float(inputs.height), 0, 1});
+  list.bindPipeline(pipelines_[features.index()].get());  // null when not prepared: the list reports it
+  list.bindVertexBuffer(0, inputs.mesh->vertices.get());
+  list.bindIndexBuffer(inputs.mesh->indices.get(), rhi::IndexType::UInt32);
+  list.pushUniforms(kParamsBinding, uniforms);
+  if (features.shadows) list.bindTexture(kShadowMapBinding, inputs.shadow.map, shadowSampler_.get());
+  if (features.blurSizeMap)
+    list.bindTexture(
+        kBlurSizeMapBinding, inputs.blurSizeMap,
+        inputs.blurSizeFilter == rhi::Filter::Nearest ? blurSizeNearest_.get() : blurSizeLinear_.get());
+  list.drawIndexed(inputs.mesh->indexCount);
+  list.endRenderPass();
+  list.transition(inputs.target, rhi::ResourceState::ShaderRead);
+}
+
+}  // namespace dermis

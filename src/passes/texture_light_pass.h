@@ -1,0 +1,115 @@
+// Pass 1 of the technique: diffuse light rendered into texture space. The mesh is rasterised with its UVs as
+// position; each fragment computes, at its interpolated world position and normal N:
+//   - N.L irradiance of up to three lights (lights.glsl);
+//   - the key light's (the first with castsShadows) diffuse times mix(1, visibility, faceShadowFactor), where
+//     visibility is its shadow-map test (shadow.glsl: normal-offset bias, constant depth bias, PCF); other
+//     lights are unshadowed;
+//   - forward scatter from every light (lights.glsl, dermisForwardScatter):
+//       strength * fresnelSchlick(N.V, f0) * max(0, dot(-V, L)) * incident radiance,
+//     V the unit vector from the surface to the camera and L to the light, unshadowed (it models light that
+//     came through the skin). It makes the light texture depend on the camera position.
+// Alpha is the texel's blur size, which the blur pass reads: the blur-size map's red at the texel's uv times
+// blurSizeScale, clamped to [kMinBlurSize, kMaxValue] (NaN to kMinBlurSize), or 1 with no map. Covered
+// texels therefore always have alpha >= kMinBlurSize > 0, and texels no triangle covers keep the clear's
+// alpha 0. Irradiance is clamped to kMaxValue too, so every texel is finite: zero or non-finite normals fall
+// back to +Z, and a point light or the camera on the surface is handled by clamped distances.
+//
+// Each feature is compiled in only when a frame uses it (ShaderCache defines DERMIS_SHADOWS with
+// DERMIS_PCF_TAPS, DERMIS_FORWARD_SCATTER, DERMIS_BLUR_SIZE_MAP), so a scene without shadows runs no shadow
+// code and binds no shadow map. The pass keeps one pipeline per feature combination (Features), created by
+// prepare() on first request.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "core/gpu_mesh.h"
+#include "core/shader_cache.h"
+#include "core/shadow_fit.h"
+#include "dermis/lights.h"
+
+namespace dermis {
+
+class TextureLightPass {
+ public:
+  static constexpr rhi::Format kLightFormat = rhi::Format::RGBA16F;
+  static constexpr float kMinBlurSize = 1.0f / 256.0f;  // DERMIS_MIN_BLUR_SIZE
+  // DERMIS_LIGHT_TEXTURE_MAX, the largest finite half: irradiance and blur size are clamped to it, so a point
+  // light on the surface (its distance clamped to 1e-4) still gives finite texels.
+  static constexpr float kMaxValue = 65504.0f;
+  // PCF tap counts a variant can compile in (DERMIS_PCF_TAPS); Shadow::pcfTaps rounds up to the next one.
+  static constexpr std::array<uint32_t, 5> kPcfTapCounts = {1, 4, 8, 16, 32};
+  static constexpr uint32_t kMaxPcfTaps = kPcfTapCounts.back();
+
+  // The feature key: which optional terms a pipeline variant compiles in.
+  struct Features {
+    bool shadows = false;         // DERMIS_SHADOWS
+    bool forwardScatter = false;  // DERMIS_FORWARD_SCATTER
+    bool blurSizeMap = false;     // DERMIS_BLUR_SIZE_MAP
+    uint32_t pcfTaps = 1;         // DERMIS_PCF_TAPS, one of kPcfTapCounts; ignored without shadows
+    uint32_t index() const;       // 0 .. kVariantCount - 1, unique per distinct variant
+    friend bool operator==(Features a, Features b) { return a.index() == b.index(); }
+  };
+  static constexpr uint32_t kVariantCount = 8 * kPcfTapCounts.size();
+
+  // Creates the featureless variant (plain N.L, alpha 1) and the samplers.
+  static Result<TextureLightPass> create(rhi::Device& device, ShaderCache& shaders);
+
+  // The key light's shadow map and how to test against it.
+  struct Shadow {
+    rhi::TextureHandle map;       // ShadowPass::kDepthFormat, Sampled usage; null: no shadows
+    ShadowProjection projection;  // the one the map was rendered with (fitShadowProjection)
+    uint32_t size = 0;            // texels along each side of `map`
+    // Normal offset k in shadow-map texels (see shadow.glsl). A bilinear lookup reads texel centres up to
+    // sqrt(2) texels away across the surface's slope, PCF taps pcfRadiusTexels more, and k must exceed that
+    // reach to keep grazing surfaces free of acne: the default suits one tap; use k >= pcfRadiusTexels + 1.5
+    // with PCF.
+    float normalOffsetTexels = 2.0f;
+    float depthBias = 1e-4f;  // subtracted from the reference depth (clip depth, [0, 1])
+    // 1 = one hardware-filtered (bilinear PCF) lookup; otherwise rounded up to one of kPcfTapCounts (at most
+    // 32), which the variant compiles in.
+    uint32_t pcfTaps = 1;
+    float pcfRadiusTexels = 1.0f;   // disc radius of taps > 1
+    float faceShadowFactor = 1.0f;  // lit = mix(1, visibility, factor); clamped to [0, 1], NaN counts as 0
+  };
+
+  struct Inputs {
+    const GpuMesh* mesh = nullptr;
+    glm::mat4 modelToWorld{1.0f};
+    std::span<const Light> lights;  // at most kMaxLights (checked by the caller)
+    rhi::TextureHandle target;      // kLightFormat, RenderTarget usage
+    uint32_t width = 0, height = 0;
+    glm::vec3 cameraPosition{0.0f};  // world space; read by forward scatter only
+    float scatterStrength = 0.0f;    // forward scatter off unless > 0
+    float scatterF0 = 0.028f;  // Fresnel reflectance at normal incidence (skin, index of refraction ~1.4)
+    Shadow shadow;             // applies when shadow.map is set and a light casts shadows
+    rhi::TextureHandle blurSizeMap;  // single-channel (red read), Sampled usage; null: blur size 1
+    float blurSizeScale = 1.0f;
+    rhi::Filter blurSizeFilter = rhi::Filter::Linear;  // min and mag filter of the map's lookup
+  };
+
+  // The features `inputs` ask for.
+  static Features featuresOf(const Inputs& inputs);
+
+  // Compiles and keeps the variant for `features` (a no-op once it exists); a pcfTaps not in kPcfTapCounts is
+  // rounded up as featuresOf does. `shaders` must be a cache on the pass's device.
+  Status prepare(rhi::Device& device, ShaderCache& shaders, Features features);
+  bool isPrepared(Features features) const { return bool(pipelines_[features.index()]); }
+
+  // Clears `target` to transparent black, lights every covered texel, and leaves the target in ShaderRead
+  // (the shadow map and blur-size map too, which it samples). The variant for featuresOf(inputs) must be
+  // prepared; if it is not, the list records a null pipeline bind, so its status() and submit() fail and
+  // nothing is drawn.
+  void record(rhi::CommandList& list, const Inputs& inputs) const;
+
+ private:
+  std::array<rhi::OwnedPipeline, kVariantCount> pipelines_;
+  rhi::OwnedSampler shadowSampler_;
+  rhi::OwnedSampler blurSizeLinear_;
+  rhi::OwnedSampler blurSizeNearest_;
+};
+
+}  // namespace dermis

@@ -1,0 +1,49 @@
+// GL plumbing shared by the dilation and blur tests: a headless device with a shader cache, RGBA16F textures
+// made from floats, the passes run and read back, and the default head's texture-space lighting as a real
+// input.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/shader_cache.h"
+#include "dermis/integrations/egl_context.h"
+#include "dermis/readback.h"
+#include "passes/blur_pass.h"
+
+namespace dermis::test {
+
+// -7 is exact in half float, and no pass writes a negative value from the tests' non-negative inputs.
+inline constexpr float kPoison = -7.0f;
+
+struct LightTextureGl : ::testing::Test {
+  void SetUp() override;
+  rhi::Device& device() { return *gl.device; }
+
+  // An RGBA16F texture with every usage the tests need (sampled, storage, render target, copies), holding
+  // `rgba` (4 floats a texel, row 0 first, rounded to half) or, when `rgba` is empty, the poison value.
+  rhi::OwnedTexture createTexture(uint32_t width, uint32_t height, std::span<const float> rgba,
+                                  const std::string& name);
+  TexturePixels read(rhi::TextureHandle texture, uint32_t width, uint32_t height);
+
+  // DilationPass from `source` into a new (poisoned) texture.
+  rhi::OwnedTexture dilate(rhi::TextureHandle source, uint32_t width, uint32_t height, uint32_t bandTexels);
+  // BlurPass with `options` from `source` into a new (poisoned) texture.
+  rhi::OwnedTexture blur(const BlurPass::Options& options, rhi::TextureHandle source, uint32_t width,
+                         uint32_t height, float maxRadiusTexels, const glm::vec3& channelScale);
+
+  // The default head cage lit by a key, a point and a rim light into width x height texture space
+  // (TextureLightPass), read back, with covered texels' alpha replaced by a smooth blur-size pattern in
+  // [0.3, 1] as an artist's blur-size map would scale it. Uncovered texels stay (0, 0, 0, 0).
+  TexturePixels headLightWithBlurSizes(uint32_t width, uint32_t height);
+
+  egl::HeadlessGl gl;
+  std::unique_ptr<ShaderCache> shaders;
+};
+
+}  // namespace dermis::test
