@@ -1,0 +1,81 @@
+#include "panel.h"
+
+#include <imgui.h>
+
+#include <cfloat>
+#include <string>
+
+namespace dermis::view {
+namespace {
+
+// Narrow enough to leave the centre of a 640-pixel window to the character.
+constexpr float kPanelWidth = 250.0f;
+
+void drawSettings(RenderSettings& settings) {
+  ImGui::Checkbox("shadows", &settings.shadows);
+  ImGui::SameLine();
+  ImGui::Checkbox("specular", &settings.specular);
+  ImGui::Checkbox("dilation", &settings.dilation);
+  ImGui::SameLine();
+  ImGui::Checkbox("blur", &settings.blur);
+  ImGui::SliderFloat("radius", &settings.blurRadiusTexels, 0.0f, 48.0f, "%.1f texels");
+  // The blur has Poisson-disc patterns of 8, 16, 32 and 64 taps only, so the slider steps through those.
+  int step = 0;
+  while (step < 3 && (8u << step) < settings.blurTaps) ++step;
+  const std::string taps = std::to_string(8u << step);
+  if (ImGui::SliderInt("taps", &step, 0, 3, taps.c_str(), ImGuiSliderFlags_NoInput))
+    settings.blurTaps = 8u << step;
+}
+
+void drawTimings(const PanelInfo& info) {
+  ImGui::Text("frame %.1f ms (%.2f fps)", info.frameMilliseconds,
+              info.frameMilliseconds > 0.0 ? 1000.0 / info.frameMilliseconds : 0.0);
+  if (info.timings.empty()) {
+    ImGui::TextDisabled("GPU times: none available yet");
+    return;
+  }
+  double total = 0.0;
+  for (const PassTiming& timing : info.timings) {
+    ImGui::Text("%-16s %7.2f ms", timing.pass.c_str(), timing.milliseconds);
+    total += timing.milliseconds;
+  }
+  ImGui::Text("%-16s %7.2f ms", "GPU total", total);
+}
+
+}  // namespace
+
+bool drawPanel(Controls& controls, const PanelInfo& info) {
+  ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_FirstUseEver);
+  // Fixed width, height fitted to the contents every frame (the timing list grows once times arrive).
+  ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0.0f), ImVec2(kPanelWidth, FLT_MAX));
+  bool screenshot = false;
+  if (ImGui::Begin("Dermis", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushItemWidth(kPanelWidth - 80.0f);
+    ImGui::TextWrapped("%.*s", int(info.scene.size()), info.scene.data());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%.*s", int(info.device.size()), info.device.data());
+    ImGui::PopStyleColor();
+    ImGui::Separator();
+    drawSettings(controls.settings);
+    ImGui::Separator();
+    int view = int(controls.view);
+    if (ImGui::Combo("view", &view, kViewModeNames, int(std::size(kViewModeNames)))) {
+      controls.view = ViewMode(view);
+      controls.viewScale = defaultViewScale(controls.view);
+    }
+    if (controls.view != ViewMode::Final)
+      ImGui::SliderFloat("scale", &controls.viewScale, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::Separator();
+    drawTimings(info);
+    ImGui::Separator();
+    screenshot = ImGui::Button("screenshot (F12)");
+    for (std::string_view note : {info.viewNote, info.screenshotNote})
+      if (!note.empty()) ImGui::TextWrapped("%.*s", int(note.size()), note.data());
+    ImGui::TextDisabled("left drag: orbit, wheel: zoom\nright drag: key light");
+    ImGui::PopItemWidth();
+  }
+  ImGui::End();
+  return screenshot;
+}
+
+}  // namespace dermis::view

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# dermis-view smoke test: five frames of the default head in a 640x360 window under Xvfb, then a check of the
+# screenshot. Usage: smoke_test.sh VIEWER CHECKER OUT.png. Exits 77 (CTest's skip code here) without Xvfb.
+set -euo pipefail
+viewer=$1 checker=$2 out=$3
+for tool in xvfb-run xauth; do
+  if ! command -v "$tool" >/dev/null; then
+    echo "SKIP: $tool not found (Debian packages xvfb and xauth; scripts/install-deps.sh installs them)"
+    exit 77
+  fi
+done
+rm -f "$out"
+# -a picks a free display number, so parallel runs do not collide.
+xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" --frames 5 --size 640x360 --screenshot "$out"
+"$checker" "$out" 640 360
