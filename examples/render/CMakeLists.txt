@@ -1,3 +1,6 @@
-add_executable(dermis-render main.cpp options.cpp scene.cpp)
+add_executable(dermis-render main.cpp options.cpp scene.cpp stats.cpp)
 target_link_libraries(dermis-render PRIVATE dermis::dermis dermis::egl dermis::import dermis::image)
 dermis_set_warnings(dermis-render)
+# --stats times the GPU skinning and stencil passes directly, through the core's internal headers.
+target_include_directories(dermis-render PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(dermis-render PRIVATE dermis::shaders)

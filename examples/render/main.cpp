@@ -10,6 +10,7 @@
 #include "dermis/renderer.h"
 #include "options.h"
 #include "scene.h"
+#include "stats.h"
 
 namespace {
 
@@ -20,6 +21,7 @@ Status run(const render::Options& options) {
   rhi::Device& device = *gl.device;
   std::fprintf(stderr, "dermis-render: %s, %s\n", device.info().name.c_str(), device.info().version.c_str());
   DERMIS_ASSIGN_OR_RETURN(render::Scene scene, render::loadScene(options));
+  if (options.stats) return render::printStats(device, scene, options.level);
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
   DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(scene.character));
   if (!scene.jointMatrices.empty()) DERMIS_TRY(renderer->setJointMatrices(id, scene.jointMatrices));
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dermis-render: error: %s\n", status.error().describe().c_str());
     return 1;
   }
+  if (options->stats) return 0;
   std::printf("dermis-render: wrote %s (%ux%u)\n", std::filesystem::absolute(options->out).string().c_str(),
               options->width, options->height);
   return 0;

@@ -26,7 +26,7 @@ bool parseExtent(const std::string& text, uint32_t& width, uint32_t& height) {
 
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
-         "                     [--flip-uv] [--material FILE.json] [--light-texture N]\n"
+         "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
          "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default dermis-default.png\n"
          "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
@@ -35,7 +35,9 @@ const char* usage() {
          "  --level L          subdivision level, 0..6; default 2\n"
          "  --flip-uv          the asset stores UVs with a bottom-left origin (e.g. the Lee Perry-Smith head)\n"
          "  --material FILE    Dermis material sidecar for the scene (see include/dermis/import/gltf.h)\n"
-         "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n";
+         "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n"
+         "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs GPU\n"
+         "                     time of skinning + refinement, instead of rendering\n";
 }
 
 Result<Options> parseOptions(const std::vector<std::string>& args) {
@@ -54,6 +56,8 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.scene, value());
     } else if (arg == "--material") {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
+    } else if (arg == "--stats") {
+      options.stats = true;
     } else if (arg == "--flip-uv") {
       options.flipUv = true;
     } else if (arg == "--size") {

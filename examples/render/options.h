@@ -20,6 +20,7 @@ struct Options {
   bool flipUv = false;       // the asset's UVs have a bottom-left origin
   std::string material;      // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
   uint32_t lightTexture = 1024;  // light-texture texels per side
+  bool stats = false;  // print mesh sizes per level and skin + refine timings instead of rendering
   bool help = false;
 };
 

@@ -1,5 +1,7 @@
 #include "dermis/import/material_convert.h"
 
+#include "dermis/image.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -39,9 +41,43 @@ TextureData<Texel> convertMap(const image::Image& image, Convert convert) {
   return out;
 }
 
+// Box-filters unit normals to the next mip and renormalises (a zero sum, from opposing normals, becomes +Z).
+TextureData<glm::vec3> downsample(const TextureData<glm::vec3>& level) {
+  TextureData<glm::vec3> next{std::max(1u, level.width / 2), std::max(1u, level.height / 2), {}};
+  next.texels.resize(size_t(next.width) * next.height);
+  for (uint32_t y = 0; y < next.height; ++y)
+    for (uint32_t x = 0; x < next.width; ++x) {
+      glm::vec3 sum(0.0f);
+      for (uint32_t dy = 0; dy < 2; ++dy)
+        for (uint32_t dx = 0; dx < 2; ++dx) {
+          const uint32_t sx = std::min(level.width - 1, 2 * x + dx), sy = std::min(level.height - 1, 2 * y + dy);
+          sum += level.texels[size_t(sy) * level.width + sx];
+        }
+      const float length = glm::length(sum);
+      next.texels[size_t(y) * next.width + x] = length > 1e-6f ? sum / length : glm::vec3(0, 0, 1);
+    }
+  return next;
+}
+
+// BC5 levels of a normal map, mip 0 down to 1x1, each through image::encodeNormalMapBC5.
+Result<Bc5Levels> compressNormals(const TextureData<glm::vec3>& vectors) {
+  Bc5Levels out{vectors.width, vectors.height, {}};
+  TextureData<glm::vec3> level = vectors;
+  while (true) {
+    image::Image encoded{level.width, level.height, 3, false, std::vector<float>(level.texels.size() * 3)};
+    for (size_t i = 0; i < level.texels.size(); ++i)
+      for (int c = 0; c < 3; ++c) encoded.pixels[i * 3 + c] = level.texels[i][c] * 0.5f + 0.5f;
+    DERMIS_ASSIGN_OR_RETURN(std::vector<std::byte> blocks, image::encodeNormalMapBC5(encoded));
+    out.levels.push_back(std::move(blocks));
+    if (level.width == 1 && level.height == 1) break;
+    level = downsample(level);
+  }
+  return out;
+}
+
 }  // namespace
 
-Result<Material> toCoreMaterial(const MaterialDesc& desc) {
+Result<Material> toCoreMaterial(const MaterialDesc& desc, const ConvertOptions& options) {
   Material material;
   material.name = desc.name;
   material.baseColorFactor = desc.baseColorFactor;
@@ -73,6 +109,11 @@ Result<Material> toCoreMaterial(const MaterialDesc& desc) {
       return glm::vec3(xy,
                        twoChannel ? std::sqrt(std::max(0.0f, 1.0f - glm::dot(xy, xy))) : p[2] * 2.0f - 1.0f);
     });
+  }
+  const TextureData<glm::vec3>& vectors = material.normal.vectors;
+  if (options.compressNormalMap && vectors.present() && vectors.width % 4 == 0 && vectors.height % 4 == 0) {
+    DERMIS_ASSIGN_OR_RETURN(material.normal.bc5, compressNormals(vectors));
+    material.normal.vectors = {};
   }
   DERMIS_ASSIGN_OR_RETURN(const image::Image* blur, loadedImage(desc, desc.blurSize, "blur-size map", 1));
   if (blur) material.blurSize = convertMap<float>(*blur, [](const float* p) { return p[0]; });

@@ -259,6 +259,37 @@ TEST(MaterialConvert, ConvertsEveryMapAndScalar) {
   EXPECT_EQ(converted->normal.vectors.texels[0], glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
+TEST(MaterialConvert, NormalMapsBecomeBc5WithAFullMipChain) {
+  // An 8x4 map tilted along +x by a known angle: every level must decode back to that normal.
+  const glm::vec3 tilted = glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f));
+  image::Image normals{8, 4, 3, false, {}};
+  for (int i = 0; i < 32; ++i)
+    for (int c = 0; c < 3; ++c) normals.pixels.push_back(tilted[c] * 0.5f + 0.5f);
+  import::MaterialDesc desc;
+  desc.normal = {"normal.png", normals};
+  auto converted = import::toCoreMaterial(desc);
+  ASSERT_TRUE(converted.ok()) << converted.error().describe();
+  const Bc5Levels& bc5 = converted->normal.bc5;
+  EXPECT_FALSE(converted->normal.vectors.present());
+  ASSERT_EQ(bc5.levels.size(), 4u);  // 8x4, 4x2, 2x1, 1x1
+  EXPECT_EQ(bc5.width, 8u);
+  EXPECT_EQ(bc5.height, 4u);
+  for (size_t level = 0; level < bc5.levels.size(); ++level) {
+    const uint32_t w = std::max(1u, 8u >> level), h = std::max(1u, 4u >> level);
+    auto decoded = image::decompressBC5(bc5.levels[level], w, h);
+    ASSERT_TRUE(decoded.ok()) << decoded.error().describe();
+    const glm::vec3 n = image::reconstructNormal(decoded->at(0, 0, 0), decoded->at(0, 0, 1));
+    EXPECT_GT(glm::dot(n, tilted), std::cos(glm::radians(1.0f))) << "level " << level;
+  }
+
+  import::ConvertOptions uncompressed;
+  uncompressed.compressNormalMap = false;
+  converted = import::toCoreMaterial(desc, uncompressed);
+  ASSERT_TRUE(converted.ok());
+  EXPECT_TRUE(converted->normal.vectors.present());
+  EXPECT_FALSE(converted->normal.bc5.present());
+}
+
 TEST(MaterialConvert, UnloadedOrMalformedMapsAreErrors) {
   import::MaterialDesc desc;
   desc.name = "skin";
