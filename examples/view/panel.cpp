@@ -65,12 +65,13 @@ bool drawPanel(Controls& controls, const PanelInfo& info) {
     }
     if (controls.view != ViewMode::Final)
       ImGui::SliderFloat("scale", &controls.viewScale, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    if (!info.viewNote.empty()) ImGui::TextWrapped("%.*s", int(info.viewNote.size()), info.viewNote.data());
     ImGui::Separator();
     drawTimings(info);
     ImGui::Separator();
     screenshot = ImGui::Button("screenshot (F12)");
-    for (std::string_view note : {info.viewNote, info.screenshotNote})
-      if (!note.empty()) ImGui::TextWrapped("%.*s", int(note.size()), note.data());
+    if (!info.screenshotNote.empty())
+      ImGui::TextWrapped("%.*s", int(info.screenshotNote.size()), info.screenshotNote.data());
     ImGui::TextDisabled("left drag: orbit, wheel: zoom\nright drag: key light");
     ImGui::PopItemWidth();
   }

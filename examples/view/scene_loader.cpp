@@ -11,7 +11,8 @@
 namespace dermis::view {
 namespace {
 
-// The texture-space light texture: as fine as the default material maps' detail needs, at 4 MiB of RGBA16F.
+// Light-texture texels per side: the resolution of 1K skin maps such as the Lee Perry-Smith head's (8 MiB of
+// RGBA16F). It sets most of a frame's cost on llvmpipe, where the texture-space passes dominate.
 constexpr uint32_t kLightTextureSize = 1024;
 
 Bounds boundsOf(const std::vector<glm::vec3>& positions, const glm::mat4& toWorld) {

@@ -4,11 +4,16 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <string>
+
 namespace dermis::view {
 
 Result<std::unique_ptr<UiContext>> UiContext::create(GLFWwindow* window) {
-  // Aborts on a header/library mismatch, which would otherwise corrupt memory silently.
-  IMGUI_CHECKVERSION();
+  // Headers and libimgui.a from different ImGui versions would disagree on struct layouts and corrupt memory.
+  if (!IMGUI_CHECKVERSION())
+    return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceLoaderFailed,
+                     std::string("Dear ImGui's headers (") + IMGUI_VERSION + ") do not match libimgui.a (" +
+                         ImGui::GetVersion() + ")");
   std::unique_ptr<UiContext> ui(new UiContext());
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

@@ -39,10 +39,10 @@ Result<std::unique_ptr<Device>> createDevice(const GlDeviceDesc& desc);
 // ShaderCompileFailed). 0 for devices of other backends, or with debugOutput off.
 uint32_t debugErrorCount(const Device& device);
 
-// The GL texture name behind `texture`, for hosts that draw or blit a device's texture themselves (a viewer
-// presenting the final image). 0 for devices of other backends and for null or stale handles. The texture stays
-// the device's: hosts may sample it with their own sampler object but must not delete it or change its
-// parameters, and should use it only while it is in ShaderRead.
+// The GL texture name behind `texture`, for hosts that draw or blit a device's texture themselves (a
+// viewer presenting the final image). 0 for devices of other backends and for null or stale handles. The
+// texture stays the device's: hosts may sample it with their own sampler object but must not delete it or
+// change its parameters, and should use it only while it is in ShaderRead.
 uint32_t nativeTexture(const Device& device, TextureHandle texture);
 
 }  // namespace dermis::rhi::gl
