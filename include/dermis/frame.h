@@ -30,7 +30,7 @@ struct RenderSettings {
   // Subsurface approximation: dilation and the grow-able Poisson-disc blur of the light texture.
   bool dilation = true;
   bool blur = true;
-  uint32_t blurTaps = 16;                             // 8 to 64
+  uint32_t blurTaps = 16;                             // 8, 16, 32 or 64
   float blurRadiusTexels = 12.0f;                     // red radius at blur size 1, in light-texture texels
   // Red widest, blue narrowest: skin's diffuse transport lengths 3.67, 1.37, 0.68 mm (Jensen et al. 2001, Skin1).
   glm::vec3 blurChannelScale{1.0f, 0.37f, 0.19f};
@@ -47,7 +47,7 @@ struct RenderSettings {
 };
 
 // The host's colour and depth attachments for the final pass. Dermis transitions them to RenderTarget/DepthWrite
-// and leaves them in `finalState` / DepthWrite.
+// and leaves colour in ShaderRead and depth in DepthWrite.
 struct FrameTarget {
   rhi::TextureHandle color;  // RGBA16F (linear) or RGBA8_SRGB (toneMap)
   rhi::Format colorFormat = rhi::Format::RGBA16F;
