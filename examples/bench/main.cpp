@@ -1,6 +1,6 @@
-// dermis-bench: GPU time per pass of the embedded default head, across light-texture sizes, blur tap counts and
-// the compute and fragment blur. Times come from GPU timestamps; on llvmpipe they are meaningless, so take
-// figures from a real GPU. Links no image library, so it runs where only the GL driver is present.
+// dermis-bench: GPU time per pass of the embedded default head, across light-texture sizes, blur tap counts
+// and the compute and fragment blur. Times come from GPU timestamps; on llvmpipe they are meaningless, so
+// take figures from a real GPU. Links no image library, so it runs where only the GL driver is present.
 #include <charconv>
 #include <cstdio>
 #include <map>
@@ -30,11 +30,13 @@ Result<Options> parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto number = [&](uint32_t& out) -> Status {
-      if (i + 1 >= argc) return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, arg + " needs a value");
+      if (i + 1 >= argc)
+        return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, arg + " needs a value");
       const std::string v = argv[++i];
       auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
       if (ec != std::errc() || p != v.data() + v.size() || out == 0)
-        return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, arg + " '" + v + "' is not a positive number");
+        return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
+                         arg + " '" + v + "' is not a positive number");
       return okStatus();
     };
     uint32_t value = 0;
@@ -47,8 +49,9 @@ Result<Options> parse(int argc, char** argv) {
       DERMIS_TRY(number(value));
       o.taps = {value};
     } else {
-      return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
-                       "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N])");
+      return makeError(
+          ErrorCode::InvalidArgument, MessageId::RendererSettings,
+          "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N])");
     }
   }
   return o;
@@ -56,8 +59,9 @@ Result<Options> parse(int argc, char** argv) {
 
 // Median per pass over timed frames.
 Result<std::map<std::string, double>> measure(rhi::Device& device, Renderer& renderer, const Camera& camera,
-                                              const std::vector<Light>& lights, const RenderSettings& settings,
-                                              const FrameTarget& target, uint32_t frames) {
+                                              const std::vector<Light>& lights,
+                                              const RenderSettings& settings, const FrameTarget& target,
+                                              uint32_t frames) {
   std::map<std::string, std::vector<double>> samples;
   for (uint32_t f = 0; f < frames + 3; ++f) {
     DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
@@ -83,13 +87,15 @@ Status run(const Options& options) {
   const std::vector<Light> lights = makeDefaultLights();
   const Material material = makeDefaultHeadMaterial();
   const uint32_t w = options.image, h = options.image;
-  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture color,
-                          rhi::own(device, device.createTexture({w, h, 1, rhi::Format::RGBA16F,
-                                                                 rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled,
-                                                                 "bench.color"})));
-  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture depth,
-                          rhi::own(device, device.createTexture({w, h, 1, rhi::Format::D32F, rhi::TextureUsage::DepthTarget,
-                                                                 "bench.depth"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedTexture color,
+      rhi::own(device, device.createTexture({w, h, 1, rhi::Format::RGBA16F,
+                                             rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled,
+                                             "bench.color"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedTexture depth,
+      rhi::own(device, device.createTexture(
+                           {w, h, 1, rhi::Format::D32F, rhi::TextureUsage::DepthTarget, "bench.depth"})));
   const FrameTarget target{color.get(), rhi::Format::RGBA16F, depth.get(), w, h, true, glm::vec4(0, 0, 0, 1)};
   Camera camera;
   camera.position = {0.12f, 0.03f, 0.6f};
@@ -114,12 +120,13 @@ Status run(const Options& options) {
         settings.blurTaps = taps;
         settings.blurImplementation = implementation;
         settings.blurRadiusTexels = 12.0f * float(size) / 1024.0f;
-        DERMIS_ASSIGN_OR_RETURN(auto ms, measure(device, *renderer, camera, lights, settings, target, options.frames));
+        DERMIS_ASSIGN_OR_RETURN(auto ms,
+                                measure(device, *renderer, camera, lights, settings, target, options.frames));
         double total = 0;
         for (auto& [pass, value] : ms) total += value;
         std::printf("%-6u %-9s %-5u %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f\n", size,
-                    implementation == RenderSettings::BlurImplementation::Compute ? "compute" : "fragment", taps,
-                    ms["shadow"], ms["texture_light"], ms["dilation"], ms["blur"], ms["final"], total);
+                    implementation == RenderSettings::BlurImplementation::Compute ? "compute" : "fragment",
+                    taps, ms["shadow"], ms["texture_light"], ms["dilation"], ms["blur"], ms["final"], total);
         std::fflush(stdout);
       }
     }

@@ -6,8 +6,8 @@
 #include "dermis/image.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
-#include "dermis/rhi/owned.h"
 #include "dermis/renderer.h"
+#include "dermis/rhi/owned.h"
 #include "options.h"
 #include "scene.h"
 #include "stats.h"
@@ -31,17 +31,22 @@ Status run(const render::Options& options) {
   RenderSettings settings;
   settings.toneMap = png;
   const rhi::Format colorFormat = png ? rhi::Format::RGBA8_SRGB : rhi::Format::RGBA16F;
-  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture color,
-                          rhi::own(device, device.createTexture({options.width, options.height, 1, colorFormat,
-                                                                 rhi::TextureUsage::RenderTarget |
-                                                                     rhi::TextureUsage::Sampled |
-                                                                     rhi::TextureUsage::CopySrc,
-                                                                 "dermis-render.color"})));
-  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture depth,
-                          rhi::own(device, device.createTexture({options.width, options.height, 1, rhi::Format::D32F,
-                                                                 rhi::TextureUsage::DepthTarget,
-                                                                 "dermis-render.depth"})));
-  FrameTarget target{color.get(), colorFormat, depth.get(), options.width, options.height, true,
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedTexture color,
+      rhi::own(device, device.createTexture({options.width, options.height, 1, colorFormat,
+                                             rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled |
+                                                 rhi::TextureUsage::CopySrc,
+                                             "dermis-render.color"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedTexture depth,
+      rhi::own(device, device.createTexture({options.width, options.height, 1, rhi::Format::D32F,
+                                             rhi::TextureUsage::DepthTarget, "dermis-render.depth"})));
+  FrameTarget target{color.get(),
+                     colorFormat,
+                     depth.get(),
+                     options.width,
+                     options.height,
+                     true,
                      glm::vec4(0.02f, 0.02f, 0.025f, 1.0f)};
   const Camera camera = render::frameCamera(scene, options.width, options.height);
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());

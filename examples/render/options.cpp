@@ -28,15 +28,18 @@ const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
          "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
-         "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default dermis-default.png\n"
+         "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
+         "dermis-default.png\n"
          "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
          "  --scene FILE       a .gltf/.glb character; default: the embedded head (no file needed)\n"
          "  --time SECONDS     animation time for skinned scenes; default 0\n"
          "  --level L          subdivision level, 0..6; default 2\n"
-         "  --flip-uv          the asset stores UVs with a bottom-left origin (e.g. the Lee Perry-Smith head)\n"
+         "  --flip-uv          the asset stores UVs with a bottom-left origin (e.g. the Lee Perry-Smith "
+         "head)\n"
          "  --material FILE    Dermis material sidecar for the scene (see include/dermis/import/gltf.h)\n"
          "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n"
-         "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs GPU\n"
+         "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs "
+         "GPU\n"
          "                     time of skinning + refinement, instead of rendering\n";
 }
 
@@ -71,12 +74,14 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
         return optionError("--level '" + level + "' is not a whole number in 0..6");
     } else if (arg == "--light-texture") {
       DERMIS_ASSIGN_OR_RETURN(std::string size, value());
-      if (!parseUnsigned(size, options.lightTexture) || options.lightTexture < 16 || options.lightTexture > 8192)
+      if (!parseUnsigned(size, options.lightTexture) || options.lightTexture < 16 ||
+          options.lightTexture > 8192)
         return optionError("--light-texture '" + size + "' is not a whole number in 16..8192");
     } else if (arg == "--time") {
       DERMIS_ASSIGN_OR_RETURN(std::string time, value());
       auto [ptr, ec] = std::from_chars(time.data(), time.data() + time.size(), options.time);
-      if (ec != std::errc() || ptr != time.data() + time.size() || !std::isfinite(options.time) || options.time < 0)
+      if (ec != std::errc() || ptr != time.data() + time.size() || !std::isfinite(options.time) ||
+          options.time < 0)
         return optionError("--time '" + time + "' is not a number of seconds >= 0");
     } else {
       return optionError("unknown option '" + arg + "'");

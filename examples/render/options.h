@@ -14,13 +14,13 @@ struct Options {
   std::string out = "dermis-default.png";
   uint32_t width = 1024;
   uint32_t height = 1024;
-  uint32_t level = 2;        // subdivision level
-  std::string scene;         // empty: the embedded default head
-  double time = 0.0;         // animation time, seconds
-  bool flipUv = false;       // the asset's UVs have a bottom-left origin
-  std::string material;      // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
+  uint32_t level = 2;    // subdivision level
+  std::string scene;     // empty: the embedded default head
+  double time = 0.0;     // animation time, seconds
+  bool flipUv = false;   // the asset's UVs have a bottom-left origin
+  std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
   uint32_t lightTexture = 1024;  // light-texture texels per side
-  bool stats = false;  // print mesh sizes per level and skin + refine timings instead of rendering
+  bool stats = false;            // print mesh sizes per level and skin + refine timings instead of rendering
   bool help = false;
 };
 

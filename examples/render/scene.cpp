@@ -43,7 +43,8 @@ Result<Scene> loadScene(const Options& options) {
   import::ImportOptions importOptions;
   importOptions.flipUvOrigin = options.flipUv;
   importOptions.materialSidecar = options.material;
-  DERMIS_ASSIGN_OR_RETURN(import::ImportedCharacter imported, import::importGltf(options.scene, importOptions));
+  DERMIS_ASSIGN_OR_RETURN(import::ImportedCharacter imported,
+                          import::importGltf(options.scene, importOptions));
   c.name = std::filesystem::path(options.scene).stem().string();
   c.cage = std::move(imported.cage);
   c.modelToWorld = imported.meshToWorld;
@@ -51,9 +52,10 @@ Result<Scene> loadScene(const Options& options) {
   DERMIS_ASSIGN_OR_RETURN(c.material, import::toCoreMaterial(imported.material));
   if (c.jointCount > 0) {
     const Animation* animation = imported.animations.empty() ? nullptr : &imported.animations[0];
-    scene.jointMatrices = jointMatrices(imported.skeleton, evaluatePose(imported.skeleton, animation, options.time));
-    DERMIS_ASSIGN_OR_RETURN(SkinnedVertices posed,
-                            skinVertices(c.cage.positions, {}, c.cage.joints, c.cage.weights, scene.jointMatrices));
+    scene.jointMatrices =
+        jointMatrices(imported.skeleton, evaluatePose(imported.skeleton, animation, options.time));
+    DERMIS_ASSIGN_OR_RETURN(SkinnedVertices posed, skinVertices(c.cage.positions, {}, c.cage.joints,
+                                                                c.cage.weights, scene.jointMatrices));
     setBounds(scene, posed.positions, c.modelToWorld);
   } else {
     setBounds(scene, c.cage.positions, c.modelToWorld);
@@ -68,7 +70,8 @@ Camera frameCamera(const Scene& scene, uint32_t width, uint32_t height) {
   Camera camera;
   camera.position = scene.boundsCenter + direction * distance;
   camera.view = glm::lookAt(camera.position, scene.boundsCenter, glm::vec3(0, 1, 0));
-  camera.projection = glm::perspectiveRH_ZO(fovY, float(width) / float(height), distance * 0.05f, distance * 3.0f);
+  camera.projection =
+      glm::perspectiveRH_ZO(fovY, float(width) / float(height), distance * 0.05f, distance * 3.0f);
   return camera;
 }
 

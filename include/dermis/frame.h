@@ -7,8 +7,8 @@
 
 #include <glm/glm.hpp>
 
-#include "dermis/rhi/handles.h"
 #include "dermis/rhi/format.h"
+#include "dermis/rhi/handles.h"
 
 namespace dermis {
 
@@ -19,22 +19,23 @@ struct Camera {
   glm::vec3 position{0.0f};  // world space, for specular and forward scatter
 };
 
-// Every switch a host may want to flip per frame. Features switched off are not recorded and their shader code
-// is compiled out.
+// Every switch a host may want to flip per frame. Features switched off are not recorded and their shader
+// code is compiled out.
 struct RenderSettings {
   // Shadows from the key light (the first light with castsShadows).
   bool shadows = true;
   uint32_t shadowMapSize = 1024;
-  uint32_t shadowPcfTaps = 8;      // 1: one hardware-filtered lookup
-  float faceShadowFactor = 1.0f;   // 0: no shadow on the skin, 1: full shadow
+  uint32_t shadowPcfTaps = 8;     // 1: one hardware-filtered lookup
+  float faceShadowFactor = 1.0f;  // 0: no shadow on the skin, 1: full shadow
   // Subsurface approximation: dilation and the grow-able Poisson-disc blur of the light texture.
   bool dilation = true;
   bool blur = true;
-  uint32_t blurTaps = 16;                             // 8, 16, 32 or 64
-  float blurRadiusTexels = 12.0f;                     // red radius at blur size 1, in light-texture texels
-  // Red widest, blue narrowest: skin's diffuse transport lengths 3.67, 1.37, 0.68 mm (Jensen et al. 2001, Skin1).
+  uint32_t blurTaps = 16;          // 8, 16, 32 or 64
+  float blurRadiusTexels = 12.0f;  // red radius at blur size 1, in light-texture texels
+  // Red widest, blue narrowest: skin's diffuse transport lengths 3.67, 1.37, 0.68 mm (Jensen et al. 2001,
+  // Skin1).
   glm::vec3 blurChannelScale{1.0f, 0.37f, 0.19f};
-  // Compute is the default: on the NVIDIA H100 measured so far it ran the blur faster than the fragment version
+  // Compute is the default: on an NVIDIA H100 it ran the blur 17-31x faster than the fragment version
   // (docs/performance.md); both produce the same texels.
   enum class BlurImplementation : uint8_t { Compute, Fragment };
   BlurImplementation blurImplementation = BlurImplementation::Compute;
@@ -42,12 +43,12 @@ struct RenderSettings {
   // Final pass.
   bool specular = true;
   bool normalMap = true;
-  bool toneMap = false;  // true: ACES-fitted tone map into an RGBA8_SRGB target; false: linear HDR
+  bool toneMap = false;     // true: ACES-fitted tone map into an RGBA8_SRGB target; false: linear HDR
   bool timestamps = false;  // collect per-pass GPU times (Renderer::lastTimings)
 };
 
-// The host's colour and depth attachments for the final pass. Dermis transitions them to RenderTarget/DepthWrite
-// and leaves colour in ShaderRead and depth in DepthWrite.
+// The host's colour and depth attachments for the final pass. Dermis transitions them to
+// RenderTarget/DepthWrite and leaves colour in ShaderRead and depth in DepthWrite.
 struct FrameTarget {
   rhi::TextureHandle color;  // RGBA16F (linear) or RGBA8_SRGB (toneMap)
   rhi::Format colorFormat = rhi::Format::RGBA16F;

@@ -1,4 +1,5 @@
-// Lights as the host describes them. Up to three light a character; the first shadow-casting one is the key light.
+// Lights as the host describes them. Up to three light a character; the first shadow-casting one is the key
+// light.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -14,7 +15,8 @@ struct Light {
   glm::vec3 position{0.0f};               // world space, point lights
   glm::vec3 direction{0.0f, 0.0f, 1.0f};  // towards the light, directional lights (need not be unit length)
   glm::vec3 color{1.0f};
-  // Directional: irradiance on a surface facing the light. Point: radiant intensity (irradiance at distance 1).
+  // Directional: irradiance on a surface facing the light. Point: radiant intensity (irradiance at distance
+  // 1).
   float intensity = 1.0f;
   bool castsShadows = false;
 };

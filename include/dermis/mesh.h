@@ -11,7 +11,8 @@
 
 namespace dermis {
 
-// A semi-sharp crease on the edge between two control vertices (OpenSubdiv sharpness; >= 10 is infinitely sharp).
+// A semi-sharp crease on the edge between two control vertices (OpenSubdiv sharpness; >= 10 is infinitely
+// sharp).
 struct EdgeCrease {
   uint32_t v0 = 0;
   uint32_t v1 = 0;
@@ -41,7 +42,7 @@ struct RenderMesh {
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> tangents;  // xyz tangent, w = bitangent sign (MikkTSpace convention)
   std::vector<glm::vec2> uvs;
-  std::vector<uint32_t> indices;    // triangles, counter-clockwise seen from outside
+  std::vector<uint32_t> indices;  // triangles, counter-clockwise seen from outside
 
   size_t vertexCount() const { return positions.size(); }
   size_t triangleCount() const { return indices.size() / 3; }

@@ -1,5 +1,5 @@
-// Reading a texture back to the CPU: for tools, tests and hosts that want to inspect a pass. It submits and waits,
-// so it is not for per-frame use.
+// Reading a texture back to the CPU: for tools, tests and hosts that want to inspect a pass. It submits and
+// waits, so it is not for per-frame use.
 #pragma once
 
 #include <cstdint>
@@ -17,10 +17,11 @@ struct TexturePixels {
   std::vector<float> values;  // row 0 first (texel row 0 is v = 0 in texture space)
 };
 
-// Copies mip 0 of `texture` (width x height, `format`; uncompressed formats only) into a readback buffer, submits,
-// waits and converts to floats (8-bit unorm to [0, 1], half to float). The texture must be in `state` beforehand;
-// it is returned to `state` afterwards.
-Result<TexturePixels> readTexture(rhi::Device& device, rhi::TextureHandle texture, uint32_t width, uint32_t height,
-                                  rhi::Format format, rhi::ResourceState state = rhi::ResourceState::ShaderRead);
+// Copies mip 0 of `texture` (width x height, `format`; uncompressed formats only) into a readback buffer,
+// submits, waits and converts to floats (8-bit unorm to [0, 1], half to float). The texture must be in
+// `state` beforehand; it is returned to `state` afterwards.
+Result<TexturePixels> readTexture(rhi::Device& device, rhi::TextureHandle texture, uint32_t width,
+                                  uint32_t height, rhi::Format format,
+                                  rhi::ResourceState state = rhi::ResourceState::ShaderRead);
 
 }  // namespace dermis

@@ -1,5 +1,5 @@
-// The plugin's entry point. A Renderer lives on a host's rhi::Device and records its passes into command lists
-// the host owns (it never submits or presents on its own).
+// The plugin's entry point. A Renderer lives on a host's rhi::Device and records its passes into command
+// lists the host owns (it never submits or presents on its own).
 #pragma once
 
 #include <cstdint>
@@ -57,20 +57,21 @@ class Renderer {
   Status setJointMatrices(CharacterId id, std::span<const glm::mat4> jointMatrices);
 
   // Records the character's posing (skinning and refinement, when skinned) and texture-space lighting (up to
-  // kMaxLights lights) into its light texture, left in ShaderRead. Texels outside the UV charts are cleared to
-  // alpha 0. A skinned character needs setJointMatrices() first.
+  // kMaxLights lights) into its light texture, left in ShaderRead. Texels outside the UV charts are cleared
+  // to alpha 0. A skinned character needs setJointMatrices() first.
   Status recordTextureLighting(rhi::CommandList& list, CharacterId id, std::span<const Light> lights);
 
   // The character's light texture: RGBA16F, irradiance in rgb, coverage in alpha.
   Result<rhi::TextureHandle> lightTexture(CharacterId id) const;
 
   // Records a whole frame into `list`: for every character its posing, shadow map, texture-space lighting,
-  // dilation and blur, then the final pass into `target`. Only what `settings` and the scene need is recorded.
+  // dilation and blur, then the final pass into `target`. Only what `settings` and the scene need is
+  // recorded.
   Status recordFrame(rhi::CommandList& list, const Camera& camera, std::span<const Light> lights,
                      const RenderSettings& settings, const FrameTarget& target);
 
-  // An intermediate texture of the last recorded frame, for debug views (ShaderRead state between frames), with
-  // its format and size. Error if that view was not produced (e.g. ShadowMap with shadows off).
+  // An intermediate texture of the last recorded frame, for debug views (ShaderRead state between frames),
+  // with its format and size. Error if that view was not produced (e.g. ShadowMap with shadows off).
   struct DebugTexture {
     rhi::TextureHandle texture;
     rhi::Format format = rhi::Format::Undefined;

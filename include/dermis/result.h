@@ -11,9 +11,9 @@ namespace dermis {
 
 using rhi::Error;
 using rhi::ErrorCode;
+using rhi::okStatus;
 using rhi::Result;
 using rhi::Status;
-using rhi::okStatus;
 
 // X(name, number, dotted.identifier)
 #define DERMIS_MESSAGE_IDS(X)                                   \

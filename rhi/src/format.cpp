@@ -15,16 +15,26 @@ const FormatInfo& formatInfo(Format format) {
   static const FormatInfo kD32F{"D32F", 4, 1, 1, true, false, false, true, false};
   static const FormatInfo kBC5{"BC5", 16, 4, 2, false, true, false, false, false};
   switch (format) {
-    case Format::Undefined: return kUndefined;
-    case Format::RGBA8: return kRGBA8;
-    case Format::RGBA8_SRGB: return kRGBA8Srgb;
-    case Format::RG8: return kRG8;
-    case Format::RGBA16F: return kRGBA16F;
-    case Format::R16F: return kR16F;
-    case Format::R32F: return kR32F;
-    case Format::RGBA32F: return kRGBA32F;
-    case Format::D32F: return kD32F;
-    case Format::BC5: return kBC5;
+    case Format::Undefined:
+      return kUndefined;
+    case Format::RGBA8:
+      return kRGBA8;
+    case Format::RGBA8_SRGB:
+      return kRGBA8Srgb;
+    case Format::RG8:
+      return kRG8;
+    case Format::RGBA16F:
+      return kRGBA16F;
+    case Format::R16F:
+      return kR16F;
+    case Format::R32F:
+      return kR32F;
+    case Format::RGBA32F:
+      return kRGBA32F;
+    case Format::D32F:
+      return kD32F;
+    case Format::BC5:
+      return kBC5;
   }
   return kUndefined;
 }
@@ -38,13 +48,20 @@ uint64_t textureLevelBytes(Format format, uint32_t width, uint32_t height) {
 
 uint32_t vertexFormatBytes(VertexFormat format) {
   switch (format) {
-    case VertexFormat::Float1: return 4;
-    case VertexFormat::Float2: return 8;
-    case VertexFormat::Float3: return 12;
-    case VertexFormat::Float4: return 16;
-    case VertexFormat::UInt4: return 16;
-    case VertexFormat::UShort4: return 8;
-    case VertexFormat::UByte4Norm: return 4;
+    case VertexFormat::Float1:
+      return 4;
+    case VertexFormat::Float2:
+      return 8;
+    case VertexFormat::Float3:
+      return 12;
+    case VertexFormat::Float4:
+      return 16;
+    case VertexFormat::UInt4:
+      return 16;
+    case VertexFormat::UShort4:
+      return 8;
+    case VertexFormat::UByte4Norm:
+      return 4;
   }
   return 0;
 }

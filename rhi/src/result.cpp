@@ -6,17 +6,28 @@ namespace dermis::rhi {
 
 const char* errorCodeName(ErrorCode code) {
   switch (code) {
-    case ErrorCode::InvalidArgument: return "invalid argument";
-    case ErrorCode::UnsupportedFormat: return "unsupported format";
-    case ErrorCode::Unsupported: return "unsupported";
-    case ErrorCode::InvalidHandle: return "invalid handle";
-    case ErrorCode::InvalidUsage: return "invalid usage";
-    case ErrorCode::ShaderCompile: return "shader compile";
-    case ErrorCode::OutOfMemory: return "out of memory";
-    case ErrorCode::DeviceLost: return "device lost";
-    case ErrorCode::Backend: return "backend";
-    case ErrorCode::Io: return "i/o";
-    case ErrorCode::InvalidData: return "invalid data";
+    case ErrorCode::InvalidArgument:
+      return "invalid argument";
+    case ErrorCode::UnsupportedFormat:
+      return "unsupported format";
+    case ErrorCode::Unsupported:
+      return "unsupported";
+    case ErrorCode::InvalidHandle:
+      return "invalid handle";
+    case ErrorCode::InvalidUsage:
+      return "invalid usage";
+    case ErrorCode::ShaderCompile:
+      return "shader compile";
+    case ErrorCode::OutOfMemory:
+      return "out of memory";
+    case ErrorCode::DeviceLost:
+      return "device lost";
+    case ErrorCode::Backend:
+      return "backend";
+    case ErrorCode::Io:
+      return "i/o";
+    case ErrorCode::InvalidData:
+      return "invalid data";
   }
   return "unknown";
 }
@@ -35,7 +46,8 @@ Error makeError(ErrorCode code, MessageId id, std::string message) {
 const char* messageIdName(MessageId id) {
   switch (id) {
 #define DERMIS_RHI_MESSAGE_CASE(name, number, text) \
-  case MessageId::name: return text;
+  case MessageId::name:                             \
+    return text;
     DERMIS_RHI_MESSAGE_IDS(DERMIS_RHI_MESSAGE_CASE)
 #undef DERMIS_RHI_MESSAGE_CASE
   }

@@ -1,5 +1,5 @@
-// A character as the renderer keeps it: its posed geometry, material, the textures its passes write, and what the
-// last frame produced (for debug views).
+// A character as the renderer keeps it: its posed geometry, material, the textures its passes write, and what
+// the last frame produced (for debug views).
 #pragma once
 
 #include <string>

@@ -26,9 +26,11 @@ glm::vec3 applyRow(const StencilTable& table, uint32_t row, std::span<const glm:
   return glm::vec3(sum);
 }
 
-// Coefficients (a, b, c) with tangent = a du + b dv + c n at rest, so the GPU can carry the tangent through any
-// deformation of the surface's local frame. A degenerate frame gets zeros: the shader then picks a perpendicular.
-glm::vec3 tangentCoefficients(const glm::vec3& du, const glm::vec3& dv, const glm::vec3& n, const glm::vec3& tangent) {
+// Coefficients (a, b, c) with tangent = a du + b dv + c n at rest, so the GPU can carry the tangent through
+// any deformation of the surface's local frame. A degenerate frame gets zeros: the shader then picks a
+// perpendicular.
+glm::vec3 tangentCoefficients(const glm::vec3& du, const glm::vec3& dv, const glm::vec3& n,
+                              const glm::vec3& tangent) {
   const glm::mat3 frame(du, dv, n);
   const float det = glm::determinant(frame);
   const float scale = glm::length(du) * glm::length(dv) * glm::length(n);
@@ -37,9 +39,11 @@ glm::vec3 tangentCoefficients(const glm::vec3& du, const glm::vec3& dv, const gl
 }
 
 template <class T>
-Result<rhi::OwnedBuffer> storageBuffer(rhi::Device& device, const std::vector<T>& data, const std::string& name,
+Result<rhi::OwnedBuffer> storageBuffer(rhi::Device& device, const std::vector<T>& data,
+                                       const std::string& name,
                                        rhi::BufferUsage extra = rhi::BufferUsage::None) {
-  rhi::BufferDesc desc{std::max<uint64_t>(data.size() * sizeof(T), 4), rhi::BufferUsage::Storage | extra, name};
+  rhi::BufferDesc desc{std::max<uint64_t>(data.size() * sizeof(T), 4), rhi::BufferUsage::Storage | extra,
+                       name};
   return rhi::own(device, device.createBuffer(desc, std::as_bytes(std::span(data))));
 }
 
@@ -51,14 +55,16 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
   DERMIS_TRY(validate(cage));
   if (cage.isSkinned() != (jointCount > 0))
     return geometryError(MessageId::MeshBadWeights,
-                         "'" + name + "': " + (cage.isSkinned() ? "the cage has skin weights but no joints were given"
-                                                                : "joints were given but the cage has no skin weights"));
+                         "'" + name + "': " +
+                             (cage.isSkinned() ? "the cage has skin weights but no joints were given"
+                                               : "joints were given but the cage has no skin weights"));
   for (size_t v = 0; v < cage.joints.size(); ++v)
     for (int k = 0; k < 4; ++k)
       if (cage.joints[v][k] >= jointCount)
-        return geometryError(MessageId::MeshIndexOutOfRange, "'" + name + "': vertex " + std::to_string(v) +
-                                                                 " names joint " + std::to_string(cage.joints[v][k]) +
-                                                                 " of a skin with " + std::to_string(jointCount));
+        return geometryError(MessageId::MeshIndexOutOfRange,
+                             "'" + name + "': vertex " + std::to_string(v) + " names joint " +
+                                 std::to_string(cage.joints[v][k]) + " of a skin with " +
+                                 std::to_string(jointCount));
 
   CharacterGeometry g;
   g.jointCount_ = jointCount;
@@ -70,10 +76,11 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
 
   const RefinedTopology& topo = g.topology_;
   const size_t renderCount = topo.renderVertexCount();
-  DERMIS_ASSIGN_OR_RETURN(g.jointMatrices_,
-                          rhi::own(device, device.createBuffer({uint64_t(jointCount) * sizeof(glm::mat4),
-                                                                rhi::BufferUsage::Storage | rhi::BufferUsage::CopyDst,
-                                                                name + ".joint_matrices"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      g.jointMatrices_,
+      rhi::own(device, device.createBuffer({uint64_t(jointCount) * sizeof(glm::mat4),
+                                            rhi::BufferUsage::Storage | rhi::BufferUsage::CopyDst,
+                                            name + ".joint_matrices"})));
   std::vector<gpu::Influence> influences;
   std::vector<gpu::Vertex> rest;
   if (topo.level == 0) {
@@ -100,9 +107,10 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
       influences.push_back({cage.joints[c], cage.weights[c]});
       rest.push_back(positionOnlyVertex(cage.positions[c]));
     }
-    DERMIS_ASSIGN_OR_RETURN(g.skinnedCage_,
-                            rhi::own(device, device.createBuffer({rest.size() * sizeof(gpu::Vertex),
-                                                                  rhi::BufferUsage::Storage, name + ".skinned_cage"})));
+    DERMIS_ASSIGN_OR_RETURN(
+        g.skinnedCage_,
+        rhi::own(device, device.createBuffer({rest.size() * sizeof(gpu::Vertex), rhi::BufferUsage::Storage,
+                                              name + ".skinned_cage"})));
     // The three stencil tables back to back; each keeps its closing offset so rows never straddle tables.
     std::vector<uint32_t> offsets, indices;
     std::vector<float> weights;
@@ -138,8 +146,8 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
   return g;
 }
 
-Status CharacterGeometry::record(rhi::CommandList& list, const SkinningPass& skinning, const RefinePass& refine,
-                                 std::span<const glm::mat4> jointMatrices) const {
+Status CharacterGeometry::record(rhi::CommandList& list, const SkinningPass& skinning,
+                                 const RefinePass& refine, std::span<const glm::mat4> jointMatrices) const {
   if (!isSkinned()) return okStatus();
   if (jointMatrices.size() != jointCount_)
     return geometryError(MessageId::MeshAttributeCount, std::to_string(jointMatrices.size()) +
@@ -149,13 +157,14 @@ Status CharacterGeometry::record(rhi::CommandList& list, const SkinningPass& ski
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r)
         if (!std::isfinite(jointMatrices[j][c][r]))
-          return geometryError(MessageId::MeshNonFinite, "joint matrix " + std::to_string(j) + " is not finite");
+          return geometryError(MessageId::MeshNonFinite,
+                               "joint matrix " + std::to_string(j) + " is not finite");
 
   list.transition(jointMatrices_.get(), rhi::ResourceState::CopyDst);
   list.updateBuffer(jointMatrices_.get(), 0, std::as_bytes(jointMatrices));
   const rhi::BufferHandle skinTarget = isRefinedPerFrame() ? skinnedCage_.get() : mesh_.vertices.get();
-  skinning.record(list, {restVertices_.get(), influences_.get(), jointMatrices_.get(), skinTarget, skinnedCount_,
-                         jointCount_});
+  skinning.record(list, {restVertices_.get(), influences_.get(), jointMatrices_.get(), skinTarget,
+                         skinnedCount_, jointCount_});
   if (isRefinedPerFrame()) {
     RefinePass::Inputs inputs;
     inputs.controlVertices = skinnedCage_.get();

@@ -1,5 +1,6 @@
-// A character's geometry on the GPU and the work that keeps it posed: the render vertex buffer the raster passes
-// draw, and for skinned characters the skinning (and, when refined, stencil) passes that rewrite it every frame.
+// A character's geometry on the GPU and the work that keeps it posed: the render vertex buffer the raster
+// passes draw, and for skinned characters the skinning (and, when refined, stencil) passes that rewrite it
+// every frame.
 //
 //   static, any level:   refined once on the CPU at load; nothing runs per frame
 //   skinned, level 0:    skinning pass on the render vertices
@@ -19,9 +20,11 @@ namespace dermis {
 
 class CharacterGeometry {
  public:
-  // `jointCount` is the size of the skin's joint list (0 for a static mesh); every joint index must be below it.
-  static Result<CharacterGeometry> create(rhi::Device& device, const ControlMesh& cage, const SubdivOptions& subdiv,
-                                          uint32_t jointCount, const std::string& name);
+  // `jointCount` is the size of the skin's joint list (0 for a static mesh); every joint index must be below
+  // it.
+  static Result<CharacterGeometry> create(rhi::Device& device, const ControlMesh& cage,
+                                          const SubdivOptions& subdiv, uint32_t jointCount,
+                                          const std::string& name);
 
   bool isSkinned() const { return jointCount_ > 0; }
   bool isRefinedPerFrame() const { return isSkinned() && topology_.level > 0; }
@@ -31,8 +34,8 @@ class CharacterGeometry {
   // The refined mesh in its rest pose (CPU copy), e.g. for bounds.
   const RenderMesh& restMesh() const { return restMesh_; }
 
-  // Records the joint-matrix upload and the skinning (and stencil) passes; leaves the vertex buffer ready to draw.
-  // `jointMatrices` must have jointCount() finite entries.
+  // Records the joint-matrix upload and the skinning (and stencil) passes; leaves the vertex buffer ready to
+  // draw. `jointMatrices` must have jointCount() finite entries.
   Status record(rhi::CommandList& list, const SkinningPass& skinning, const RefinePass& refine,
                 std::span<const glm::mat4> jointMatrices) const;
 

@@ -1,5 +1,5 @@
-// Recording a frame: per character its posing, shadow map, texture-space lighting, dilation and blur, then the
-// final pass into the host's target. Only what the settings and the scene need is recorded.
+// Recording a frame: per character its posing, shadow map, texture-space lighting, dilation and blur, then
+// the final pass into the host's target. Only what the settings and the scene need is recorded.
 #include <algorithm>
 #include <cmath>
 
@@ -39,15 +39,19 @@ const Light* keyLight(std::span<const Light> lights) {
 
 Status checkSettings(const RenderSettings& s) {
   auto bad = [](std::string what) { return rendererError(MessageId::RendererSettings, std::move(what)); };
-  if (s.shadows && (s.shadowMapSize == 0 || s.shadowPcfTaps == 0 || s.shadowPcfTaps > TextureLightPass::kMaxPcfTaps))
-    return bad("shadowMapSize must be > 0 and shadowPcfTaps in 1.." + std::to_string(TextureLightPass::kMaxPcfTaps));
-  if (!(s.faceShadowFactor >= 0.0f && s.faceShadowFactor <= 1.0f)) return bad("faceShadowFactor must be in [0, 1]");
+  if (s.shadows &&
+      (s.shadowMapSize == 0 || s.shadowPcfTaps == 0 || s.shadowPcfTaps > TextureLightPass::kMaxPcfTaps))
+    return bad("shadowMapSize must be > 0 and shadowPcfTaps in 1.." +
+               std::to_string(TextureLightPass::kMaxPcfTaps));
+  if (!(s.faceShadowFactor >= 0.0f && s.faceShadowFactor <= 1.0f))
+    return bad("faceShadowFactor must be in [0, 1]");
   if (!(s.blurRadiusTexels >= 0.0f && s.blurRadiusTexels <= 4096.0f))
     return bad("blurRadiusTexels must be in [0, 4096]");
   for (int c = 0; c < 3; ++c)
     if (!(s.blurChannelScale[c] >= 0.0f && s.blurChannelScale[c] <= 16.0f))
       return bad("blurChannelScale components must be in [0, 16]");
-  if (!(s.forwardScatter >= 0.0f && std::isfinite(s.forwardScatter))) return bad("forwardScatter must be >= 0");
+  if (!(s.forwardScatter >= 0.0f && std::isfinite(s.forwardScatter)))
+    return bad("forwardScatter must be >= 0");
   return okStatus();
 }
 
@@ -61,14 +65,16 @@ Result<BoundingSphere> characterBounds(const Character& c) {
 
 Result<rhi::OwnedTexture> lightLikeTexture(rhi::Device& device, const Character& c, rhi::TextureUsage usage,
                                            const char* suffix) {
-  return rhi::own(device, device.createTexture({c.lightWidth, c.lightHeight, 1, TextureLightPass::kLightFormat,
-                                                usage | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc,
-                                                c.name + suffix}));
+  return rhi::own(device,
+                  device.createTexture({c.lightWidth, c.lightHeight, 1, TextureLightPass::kLightFormat,
+                                        usage | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc,
+                                        c.name + suffix}));
 }
 
 }  // namespace
 
-Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id, std::span<const Light> lights) {
+Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id,
+                                       std::span<const Light> lights) {
   DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
   if (lights.size() > size_t(kMaxLights))
     return makeError(ErrorCode::InvalidArgument, MessageId::RendererLights,
@@ -76,8 +82,9 @@ Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id, s
                          " are supported");
   if (character->geometry.isSkinned()) {
     if (character->jointMatrices.empty())
-      return rendererError(MessageId::RendererSettings,
-                           "character '" + character->name + "' is skinned but has no pose: call setJointMatrices");
+      return rendererError(
+          MessageId::RendererSettings,
+          "character '" + character->name + "' is skinned but has no pose: call setJointMatrices");
     DERMIS_TRY(character->geometry.record(list, impl_->skinning, impl_->refine, character->jointMatrices));
   }
   TextureLightPass::Inputs inputs;
@@ -87,7 +94,8 @@ Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id, s
   inputs.target = character->light.get();
   inputs.width = character->lightWidth;
   inputs.height = character->lightHeight;
-  DERMIS_TRY(impl_->textureLight.prepare(*impl_->device, impl_->shaders, TextureLightPass::featuresOf(inputs)));
+  DERMIS_TRY(
+      impl_->textureLight.prepare(*impl_->device, impl_->shaders, TextureLightPass::featuresOf(inputs)));
   impl_->textureLight.record(list, inputs);
   return list.status();
 }
@@ -101,7 +109,8 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
                      std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
                          " are supported");
   DERMIS_TRY(checkSettings(settings));
-  const FinalPass::Output output = settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
+  const FinalPass::Output output =
+      settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
   if (target.color.isNull() || target.depth.isNull() || target.width == 0 || target.height == 0 ||
       target.colorFormat != FinalPass::colorFormat(output))
     return rendererError(MessageId::RendererTarget,
@@ -119,9 +128,10 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
   PassTimer timer(list, timing);
   const Light* key = settings.shadows ? keyLight(lights) : nullptr;
   const float maxRadius =
-      settings.blur ? settings.blurRadiusTexels * std::max({settings.blurChannelScale.x, settings.blurChannelScale.y,
-                                                            settings.blurChannelScale.z, 0.0f})
-                    : 0.0f;
+      settings.blur
+          ? settings.blurRadiusTexels * std::max({settings.blurChannelScale.x, settings.blurChannelScale.y,
+                                                  settings.blurChannelScale.z, 0.0f})
+          : 0.0f;
 
   bool firstCharacter = true;
   for (auto& [id, c] : r.characters) {
@@ -150,14 +160,16 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     c.frameHadShadow = false;
     if (key) {
       if (c.shadowMapSize != settings.shadowMapSize) {
-        DERMIS_ASSIGN_OR_RETURN(c.shadowMap, ShadowPass::createShadowMap(device, settings.shadowMapSize, c.name + ".shadow"));
+        DERMIS_ASSIGN_OR_RETURN(
+            c.shadowMap, ShadowPass::createShadowMap(device, settings.shadowMapSize, c.name + ".shadow"));
         c.shadowMapSize = settings.shadowMapSize;
       }
       DERMIS_ASSIGN_OR_RETURN(BoundingSphere bounds, characterBounds(c));
-      DERMIS_ASSIGN_OR_RETURN(ShadowProjection projection, fitShadowProjection(*key, bounds.center, bounds.radius));
+      DERMIS_ASSIGN_OR_RETURN(ShadowProjection projection,
+                              fitShadowProjection(*key, bounds.center, bounds.radius));
       timer.run("shadow", [&] {
-        r.shadow.record(list, {&c.geometry.mesh(), c.modelToWorld, projection.viewProjection(), c.shadowMap.get(),
-                               c.shadowMapSize});
+        r.shadow.record(list, {&c.geometry.mesh(), c.modelToWorld, projection.viewProjection(),
+                               c.shadowMap.get(), c.shadowMapSize});
       });
       light.shadow.map = c.shadowMap.get();
       light.shadow.projection = projection;
@@ -178,28 +190,36 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     c.frameHadDilation = settings.dilation;
     if (settings.dilation) {
       if (!c.dilated) {
-        DERMIS_ASSIGN_OR_RETURN(c.dilated, lightLikeTexture(device, c, rhi::TextureUsage::Storage, ".dilated"));
-        DERMIS_ASSIGN_OR_RETURN(c.seeds, DilationPass::createSeedBuffers(device, c.lightWidth, c.lightHeight, c.name));
+        DERMIS_ASSIGN_OR_RETURN(c.dilated,
+                                lightLikeTexture(device, c, rhi::TextureUsage::Storage, ".dilated"));
+        DERMIS_ASSIGN_OR_RETURN(c.seeds,
+                                DilationPass::createSeedBuffers(device, c.lightWidth, c.lightHeight, c.name));
       }
-      DilationPass::Inputs dilate{diffuse, c.dilated.get(), c.seeds.ping.get(), c.seeds.pong.get(), c.lightWidth,
-                                  c.lightHeight, uint32_t(std::ceil(maxRadius)) + 2};
+      DilationPass::Inputs dilate{diffuse,
+                                  c.dilated.get(),
+                                  c.seeds.ping.get(),
+                                  c.seeds.pong.get(),
+                                  c.lightWidth,
+                                  c.lightHeight,
+                                  uint32_t(std::ceil(maxRadius)) + 2};
       timer.run("dilation", [&] { r.dilation.record(list, dilate); });
       diffuse = c.dilated.get();
     }
     c.frameHadBlur = settings.blur;
     if (settings.blur) {
       const bool fragment = settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
-      DERMIS_ASSIGN_OR_RETURN(const BlurPass* blur, r.blurPass(fragment ? BlurPass::Variant::Fragment
-                                                                         : BlurPass::Variant::Compute,
-                                                               settings.blurTaps));
+      DERMIS_ASSIGN_OR_RETURN(
+          const BlurPass* blur,
+          r.blurPass(fragment ? BlurPass::Variant::Fragment : BlurPass::Variant::Compute, settings.blurTaps));
       if (!c.blurred) {
         // Both usages, so switching the implementation between frames needs no reallocation.
-        DERMIS_ASSIGN_OR_RETURN(c.blurred, lightLikeTexture(device, c,
-                                                            rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,
-                                                            ".blurred"));
+        DERMIS_ASSIGN_OR_RETURN(
+            c.blurred,
+            lightLikeTexture(device, c, rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,
+                             ".blurred"));
       }
-      BlurPass::Inputs inputs{diffuse, c.blurred.get(), c.lightWidth, c.lightHeight, settings.blurRadiusTexels,
-                              settings.blurChannelScale};
+      BlurPass::Inputs inputs{diffuse,       c.blurred.get(),           c.lightWidth,
+                              c.lightHeight, settings.blurRadiusTexels, settings.blurChannelScale};
       timer.run("blur", [&] { blur->record(list, inputs); });
       diffuse = c.blurred.get();
     }

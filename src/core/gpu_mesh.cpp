@@ -24,19 +24,22 @@ Result<GpuMesh> GpuMesh::upload(rhi::Device& device, const RenderMesh& mesh, con
 
   GpuMesh out;
   rhi::BufferDesc vertexDesc{vertices.size() * sizeof(gpu::Vertex),
-                             rhi::BufferUsage::Vertex | rhi::BufferUsage::Storage | rhi::BufferUsage::CopySrc |
-                                 rhi::BufferUsage::CopyDst,
+                             rhi::BufferUsage::Vertex | rhi::BufferUsage::Storage |
+                                 rhi::BufferUsage::CopySrc | rhi::BufferUsage::CopyDst,
                              name + ".vertices"};
-  DERMIS_ASSIGN_OR_RETURN(out.vertices, rhi::own(device, device.createBuffer(vertexDesc, std::as_bytes(std::span(vertices)))));
-  rhi::BufferDesc indexDesc{mesh.indices.size() * sizeof(uint32_t), rhi::BufferUsage::Index | rhi::BufferUsage::CopyDst,
-                            name + ".indices"};
-  DERMIS_ASSIGN_OR_RETURN(out.indices, rhi::own(device, device.createBuffer(indexDesc, std::as_bytes(std::span(mesh.indices)))));
+  DERMIS_ASSIGN_OR_RETURN(
+      out.vertices, rhi::own(device, device.createBuffer(vertexDesc, std::as_bytes(std::span(vertices)))));
+  rhi::BufferDesc indexDesc{mesh.indices.size() * sizeof(uint32_t),
+                            rhi::BufferUsage::Index | rhi::BufferUsage::CopyDst, name + ".indices"};
+  DERMIS_ASSIGN_OR_RETURN(
+      out.indices, rhi::own(device, device.createBuffer(indexDesc, std::as_bytes(std::span(mesh.indices)))));
   out.vertexCount = uint32_t(vertices.size());
   out.indexCount = uint32_t(mesh.indices.size());
   return out;
 }
 
-void describeVertexLayout(std::vector<rhi::VertexBufferLayout>& buffers, std::vector<rhi::VertexAttribute>& attributes) {
+void describeVertexLayout(std::vector<rhi::VertexBufferLayout>& buffers,
+                          std::vector<rhi::VertexAttribute>& attributes) {
   buffers = {{sizeof(gpu::Vertex), false}};
   attributes = {
       {0, 0, rhi::VertexFormat::Float3, offsetof(gpu::Vertex, position)},

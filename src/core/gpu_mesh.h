@@ -18,6 +18,7 @@ struct GpuMesh {
 };
 
 // The vertex input layout matching gpu::Vertex (locations 0 position, 1 normal, 2 uv, 3 tangent).
-void describeVertexLayout(std::vector<rhi::VertexBufferLayout>& buffers, std::vector<rhi::VertexAttribute>& attributes);
+void describeVertexLayout(std::vector<rhi::VertexBufferLayout>& buffers,
+                          std::vector<rhi::VertexAttribute>& attributes);
 
 }  // namespace dermis

@@ -7,8 +7,12 @@
 namespace dermis {
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(const glm::vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+bool finite(const glm::vec2& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
 
 Error meshError(MessageId id, std::string message) {
   return makeError(ErrorCode::InvalidData, id, std::move(message));
@@ -35,7 +39,8 @@ Status validate(const ControlMesh& mesh) {
   for (size_t f = 0; f < mesh.faceVertexCounts.size(); ++f) {
     if (mesh.faceVertexCounts[f] < 3)
       return meshError(MessageId::MeshBadFace, "face " + std::to_string(f) + " has " +
-                                                   std::to_string(mesh.faceVertexCounts[f]) + " vertices (< 3)");
+                                                   std::to_string(mesh.faceVertexCounts[f]) +
+                                                   " vertices (< 3)");
     corners += mesh.faceVertexCounts[f];
   }
   if (corners != mesh.faceVertexIndices.size())
@@ -45,23 +50,27 @@ Status validate(const ControlMesh& mesh) {
   for (size_t i = 0; i < mesh.faceVertexIndices.size(); ++i)
     if (mesh.faceVertexIndices[i] >= mesh.positions.size())
       return meshError(MessageId::MeshIndexOutOfRange,
-                       "face vertex index " + std::to_string(i) + " = " + std::to_string(mesh.faceVertexIndices[i]) +
-                           " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+                       "face vertex index " + std::to_string(i) + " = " +
+                           std::to_string(mesh.faceVertexIndices[i]) + " is out of range (" +
+                           std::to_string(mesh.positions.size()) + " vertices)");
   if (!mesh.faceUvIndices.empty()) {
     if (mesh.faceUvIndices.size() != mesh.faceVertexIndices.size())
       return meshError(MessageId::MeshAttributeCount, "faceUvIndices must be parallel to faceVertexIndices");
     DERMIS_TRY(checkFinite(mesh.uvs, "uv"));
     for (size_t i = 0; i < mesh.faceUvIndices.size(); ++i)
       if (mesh.faceUvIndices[i] >= mesh.uvs.size())
-        return meshError(MessageId::MeshIndexOutOfRange, "face uv index " + std::to_string(i) + " is out of range");
+        return meshError(MessageId::MeshIndexOutOfRange,
+                         "face uv index " + std::to_string(i) + " is out of range");
   }
   if (!mesh.normals.empty()) {
     if (mesh.normals.size() != mesh.positions.size())
       return meshError(MessageId::MeshAttributeCount, "normals must be one per control vertex");
     DERMIS_TRY(checkFinite(mesh.normals, "normal"));
   }
-  if (mesh.joints.size() != mesh.weights.size() || (!mesh.joints.empty() && mesh.joints.size() != mesh.positions.size()))
-    return meshError(MessageId::MeshAttributeCount, "joints and weights must both be one per control vertex, or empty");
+  if (mesh.joints.size() != mesh.weights.size() ||
+      (!mesh.joints.empty() && mesh.joints.size() != mesh.positions.size()))
+    return meshError(MessageId::MeshAttributeCount,
+                     "joints and weights must both be one per control vertex, or empty");
   for (size_t i = 0; i < mesh.weights.size(); ++i) {
     const glm::vec4 w = mesh.weights[i];
     const float sum = w.x + w.y + w.z + w.w;
@@ -71,25 +80,29 @@ Status validate(const ControlMesh& mesh) {
   }
   for (const EdgeCrease& crease : mesh.creases)
     if (crease.v0 >= mesh.positions.size() || crease.v1 >= mesh.positions.size() || !(crease.sharpness >= 0))
-      return meshError(MessageId::MeshIndexOutOfRange, "crease names a vertex out of range or a negative sharpness");
+      return meshError(MessageId::MeshIndexOutOfRange,
+                       "crease names a vertex out of range or a negative sharpness");
   return okStatus();
 }
 
 Status validate(const RenderMesh& mesh) {
   const size_t n = mesh.positions.size();
-  if (n == 0 || mesh.indices.empty()) return meshError(MessageId::MeshEmpty, "render mesh has no vertices or no triangles");
+  if (n == 0 || mesh.indices.empty())
+    return meshError(MessageId::MeshEmpty, "render mesh has no vertices or no triangles");
   if (mesh.indices.size() % 3 != 0)
     return meshError(MessageId::MeshAttributeCount, "render mesh index count is not a multiple of 3");
-  if (mesh.normals.size() != n || mesh.uvs.size() != n || (!mesh.tangents.empty() && mesh.tangents.size() != n))
-    return meshError(MessageId::MeshAttributeCount, "render mesh attributes must all have one entry per vertex");
+  if (mesh.normals.size() != n || mesh.uvs.size() != n ||
+      (!mesh.tangents.empty() && mesh.tangents.size() != n))
+    return meshError(MessageId::MeshAttributeCount,
+                     "render mesh attributes must all have one entry per vertex");
   DERMIS_TRY(checkFinite(mesh.positions, "position"));
   DERMIS_TRY(checkFinite(mesh.normals, "normal"));
   DERMIS_TRY(checkFinite(mesh.uvs, "uv"));
   for (size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= n)
-      return meshError(MessageId::MeshIndexOutOfRange, "index " + std::to_string(i) + " = " +
-                                                           std::to_string(mesh.indices[i]) + " is out of range (" +
-                                                           std::to_string(n) + " vertices)");
+      return meshError(MessageId::MeshIndexOutOfRange,
+                       "index " + std::to_string(i) + " = " + std::to_string(mesh.indices[i]) +
+                           " is out of range (" + std::to_string(n) + " vertices)");
   return okStatus();
 }
 

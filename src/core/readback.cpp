@@ -33,16 +33,17 @@ void convert(rhi::Format format, const std::vector<std::byte>& bytes, std::vecto
 
 }  // namespace
 
-Result<TexturePixels> readTexture(rhi::Device& device, rhi::TextureHandle texture, uint32_t width, uint32_t height,
-                                  rhi::Format format, rhi::ResourceState state) {
+Result<TexturePixels> readTexture(rhi::Device& device, rhi::TextureHandle texture, uint32_t width,
+                                  uint32_t height, rhi::Format format, rhi::ResourceState state) {
   const rhi::FormatInfo& info = rhi::formatInfo(format);
   if (info.isCompressed || format == rhi::Format::Undefined)
     return makeError(ErrorCode::UnsupportedFormat, MessageId::RendererResource,
                      std::string("readTexture: cannot read back ") + info.name + " textures");
   const uint64_t bytes = rhi::textureLevelBytes(format, width, height);
-  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedBuffer buffer,
-                          rhi::own(device, device.createBuffer({bytes, rhi::BufferUsage::Readback | rhi::BufferUsage::CopyDst,
-                                                                "dermis.readback"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedBuffer buffer,
+      rhi::own(device, device.createBuffer({bytes, rhi::BufferUsage::Readback | rhi::BufferUsage::CopyDst,
+                                            "dermis.readback"})));
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
   list->transition(texture, rhi::ResourceState::CopySrc);
   list->transition(buffer.get(), rhi::ResourceState::CopyDst);

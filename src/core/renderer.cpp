@@ -35,8 +35,8 @@ Result<const BlurPass*> Renderer::Impl::blurPass(BlurPass::Variant variant, uint
 }
 
 Result<const FinalPass*> Renderer::Impl::finalPass(const FinalPass::Config& config) {
-  const uint32_t key = uint32_t(config.output) | uint32_t(config.specular) << 2 | uint32_t(config.normalMap) << 3 |
-                       uint32_t(config.cullBackFaces) << 4;
+  const uint32_t key = uint32_t(config.output) | uint32_t(config.specular) << 2 |
+                       uint32_t(config.normalMap) << 3 | uint32_t(config.cullBackFaces) << 4;
   if (auto it = finalPasses.find(key); it != finalPasses.end()) return &it->second;
   DERMIS_ASSIGN_OR_RETURN(FinalPass pass, FinalPass::create(*device, shaders, config));
   return &finalPasses.emplace(key, std::move(pass)).first->second;
@@ -63,22 +63,26 @@ Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
   const uint32_t maxSize = device.info().maxTextureSize;
   for (uint32_t extent : {desc.lightTextureWidth, desc.lightTextureHeight})
     if (extent == 0 || extent > maxSize)
-      return rendererError(MessageId::RendererSettings, "character '" + desc.name + "': light texture extent " +
-                                                            std::to_string(extent) + " is outside 1.." +
-                                                            std::to_string(maxSize));
+      return rendererError(MessageId::RendererSettings,
+                           "character '" + desc.name + "': light texture extent " + std::to_string(extent) +
+                               " is outside 1.." + std::to_string(maxSize));
   DERMIS_TRY(validate(desc.material, device.info()));
   Character character;
   character.name = desc.name;
   character.modelToWorld = desc.modelToWorld;
-  DERMIS_ASSIGN_OR_RETURN(character.geometry,
-                          CharacterGeometry::create(device, desc.cage, desc.subdivision, desc.jointCount, desc.name));
+  DERMIS_ASSIGN_OR_RETURN(character.geometry, CharacterGeometry::create(device, desc.cage, desc.subdivision,
+                                                                        desc.jointCount, desc.name));
   DERMIS_ASSIGN_OR_RETURN(character.material, GpuMaterial::upload(device, desc.material));
   character.cagePositions = desc.cage.positions;
   character.cageJoints = desc.cage.joints;
   character.cageWeights = desc.cage.weights;
-  rhi::TextureDesc light{desc.lightTextureWidth, desc.lightTextureHeight, 1, TextureLightPass::kLightFormat,
-                         rhi::TextureUsage::Sampled | rhi::TextureUsage::RenderTarget | rhi::TextureUsage::CopySrc,
-                         desc.name + ".light"};
+  rhi::TextureDesc light{
+      desc.lightTextureWidth,
+      desc.lightTextureHeight,
+      1,
+      TextureLightPass::kLightFormat,
+      rhi::TextureUsage::Sampled | rhi::TextureUsage::RenderTarget | rhi::TextureUsage::CopySrc,
+      desc.name + ".light"};
   DERMIS_ASSIGN_OR_RETURN(character.light, rhi::own(device, device.createTexture(light)));
   character.lightWidth = desc.lightTextureWidth;
   character.lightHeight = desc.lightTextureHeight;
@@ -98,7 +102,8 @@ Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       if (!std::isfinite(modelToWorld[c][r]))
-        return rendererError(MessageId::RendererSettings, "character '" + character->name + "': transform is not finite");
+        return rendererError(MessageId::RendererSettings,
+                             "character '" + character->name + "': transform is not finite");
   character->modelToWorld = modelToWorld;
   return okStatus();
 }
@@ -106,15 +111,17 @@ Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
 Status Renderer::setJointMatrices(CharacterId id, std::span<const glm::mat4> jointMatrices) {
   DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
   if (jointMatrices.size() != character->geometry.jointCount())
-    return rendererError(MessageId::RendererSettings,
-                         "character '" + character->name + "': " + std::to_string(jointMatrices.size()) +
-                             " joint matrices for a skin of " + std::to_string(character->geometry.jointCount()));
+    return rendererError(MessageId::RendererSettings, "character '" + character->name +
+                                                          "': " + std::to_string(jointMatrices.size()) +
+                                                          " joint matrices for a skin of " +
+                                                          std::to_string(character->geometry.jointCount()));
   for (size_t j = 0; j < jointMatrices.size(); ++j)
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r)
         if (!std::isfinite(jointMatrices[j][c][r]))
-          return rendererError(MessageId::RendererSettings, "character '" + character->name + "': joint matrix " +
-                                                                std::to_string(j) + " is not finite");
+          return rendererError(
+              MessageId::RendererSettings,
+              "character '" + character->name + "': joint matrix " + std::to_string(j) + " is not finite");
   character->jointMatrices.assign(jointMatrices.begin(), jointMatrices.end());
   return okStatus();
 }
@@ -152,7 +159,8 @@ Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView 
 Result<std::vector<PassTiming>> Renderer::lastTimings() {
   // Newest first: the frame recorded last, else the one before it.
   for (uint32_t age = 0; age < impl_->timing.size(); ++age) {
-    const uint32_t slot = (impl_->timingSlot + uint32_t(impl_->timing.size()) - 1 - age) % uint32_t(impl_->timing.size());
+    const uint32_t slot =
+        (impl_->timingSlot + uint32_t(impl_->timing.size()) - 1 - age) % uint32_t(impl_->timing.size());
     TimingFrame& frame = impl_->timing[slot];
     if (!frame.recorded || frame.passes.empty()) continue;
     auto stamps = impl_->device->readTimestamps(frame.pool.get(), 0, uint32_t(2 * frame.passes.size()));
@@ -160,7 +168,8 @@ Result<std::vector<PassTiming>> Renderer::lastTimings() {
     std::vector<PassTiming> timings;
     for (size_t p = 0; p < frame.passes.size(); ++p) {
       const double ms = double(stamps.value()[2 * p + 1] - stamps.value()[2 * p]) * 1e-6;
-      auto same = std::find_if(timings.begin(), timings.end(), [&](const PassTiming& t) { return t.pass == frame.passes[p]; });
+      auto same = std::find_if(timings.begin(), timings.end(),
+                               [&](const PassTiming& t) { return t.pass == frame.passes[p]; });
       if (same != timings.end())
         same->milliseconds += ms;
       else

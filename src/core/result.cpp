@@ -5,7 +5,8 @@ namespace dermis {
 const char* messageIdName(MessageId id) {
   switch (id) {
 #define DERMIS_MESSAGE_CASE(name, number, text) \
-  case MessageId::name: return text;
+  case MessageId::name:                         \
+    return text;
     DERMIS_MESSAGE_IDS(DERMIS_MESSAGE_CASE)
 #undef DERMIS_MESSAGE_CASE
   }

@@ -1,5 +1,5 @@
-// Compiled shader variants, created on first use and kept for the renderer's lifetime. A variant is an embedded
-// shader plus a list of defines, so a scene only ever compiles the feature combinations it uses.
+// Compiled shader variants, created on first use and kept for the renderer's lifetime. A variant is an
+// embedded shader plus a list of defines, so a scene only ever compiles the feature combinations it uses.
 #pragma once
 
 #include <map>

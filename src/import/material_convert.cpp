@@ -50,7 +50,8 @@ TextureData<glm::vec3> downsample(const TextureData<glm::vec3>& level) {
       glm::vec3 sum(0.0f);
       for (uint32_t dy = 0; dy < 2; ++dy)
         for (uint32_t dx = 0; dx < 2; ++dx) {
-          const uint32_t sx = std::min(level.width - 1, 2 * x + dx), sy = std::min(level.height - 1, 2 * y + dy);
+          const uint32_t sx = std::min(level.width - 1, 2 * x + dx),
+                         sy = std::min(level.height - 1, 2 * y + dy);
           sum += level.texels[size_t(sy) * level.width + sx];
         }
       const float length = glm::length(sum);

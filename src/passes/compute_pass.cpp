@@ -2,7 +2,8 @@
 
 namespace dermis {
 
-Result<rhi::OwnedPipeline> createComputePipeline(rhi::Device& device, ShaderCache& shaders, const char* shaderName,
+Result<rhi::OwnedPipeline> createComputePipeline(rhi::Device& device, ShaderCache& shaders,
+                                                 const char* shaderName,
                                                  std::vector<rhi::BindingSlot> bindings,
                                                  const std::vector<std::string>& defines) {
   DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle shader, shaders.get(shaderName, defines));

@@ -1,5 +1,5 @@
-// Shared plumbing of the compute passes: a pipeline from one embedded compute shader and the group count for a
-// 1D dispatch.
+// Shared plumbing of the compute passes: a pipeline from one embedded compute shader and the group count for
+// a 1D dispatch.
 #pragma once
 
 #include <string>
@@ -11,9 +11,12 @@ namespace dermis {
 
 inline constexpr uint32_t kComputeGroupSize = 64;  // local_size_x of every 1D compute shader
 
-inline uint32_t groupsFor(uint32_t items) { return (items + kComputeGroupSize - 1) / kComputeGroupSize; }
+inline uint32_t groupsFor(uint32_t items) {
+  return (items + kComputeGroupSize - 1) / kComputeGroupSize;
+}
 
-Result<rhi::OwnedPipeline> createComputePipeline(rhi::Device& device, ShaderCache& shaders, const char* shaderName,
+Result<rhi::OwnedPipeline> createComputePipeline(rhi::Device& device, ShaderCache& shaders,
+                                                 const char* shaderName,
                                                  std::vector<rhi::BindingSlot> bindings,
                                                  const std::vector<std::string>& defines = {});
 

@@ -31,8 +31,8 @@ Result<RefinePass> RefinePass::create(rhi::Device& device, ShaderCache& shaders)
 
 void RefinePass::record(rhi::CommandList& list, const Inputs& inputs) const {
   rhi::ScopedDebugLabel label(list, "dermis.refine");
-  for (rhi::BufferHandle b : {inputs.controlVertices, inputs.rowOffsets, inputs.stencilIndices, inputs.stencilWeights,
-                              inputs.renderVertices})
+  for (rhi::BufferHandle b : {inputs.controlVertices, inputs.rowOffsets, inputs.stencilIndices,
+                              inputs.stencilWeights, inputs.renderVertices})
     list.transition(b, rhi::ResourceState::ShaderRead);
   // Read-write: the shader keeps the UVs already in the buffer.
   list.transition(inputs.output, rhi::ResourceState::ShaderWrite);

@@ -12,11 +12,12 @@ class RefinePass {
 
   struct Inputs {
     rhi::BufferHandle controlVertices;  // gpu::Vertex[controlCount] (positions used)
-    rhi::BufferHandle rowOffsets;       // uint: position, du and dv tables back to back, each with a closing offset
-    rhi::BufferHandle stencilIndices;   // uint
-    rhi::BufferHandle stencilWeights;   // float
-    rhi::BufferHandle renderVertices;   // gpu::RenderVertexInfo[renderCount]
-    rhi::BufferHandle output;           // gpu::Vertex[renderCount]; its UVs are left as they are
+    rhi::BufferHandle
+        rowOffsets;  // uint: position, du and dv tables back to back, each with a closing offset
+    rhi::BufferHandle stencilIndices;  // uint
+    rhi::BufferHandle stencilWeights;  // float
+    rhi::BufferHandle renderVertices;  // gpu::RenderVertexInfo[renderCount]
+    rhi::BufferHandle output;          // gpu::Vertex[renderCount]; its UVs are left as they are
     uint32_t renderVertexCount = 0;
     uint32_t positionTableRow = 0, duTableRow = 0, dvTableRow = 0;  // first row of each table in rowOffsets
   };

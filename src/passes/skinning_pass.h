@@ -1,6 +1,6 @@
 // Linear-blend skinning on the GPU: rest vertices and per-vertex influences times the joint matrices give the
-// skinned vertices, in the 12-float vertex layout (gpu::Vertex). Used on the control cage before refinement, or on
-// the render vertices directly when there is no refinement.
+// skinned vertices, in the 12-float vertex layout (gpu::Vertex). Used on the control cage before refinement,
+// or on the render vertices directly when there is no refinement.
 #pragma once
 
 #include "core/shader_cache.h"

@@ -1,5 +1,5 @@
-// GPU skinning + stencil refinement against the CPU reference (dermis::skinVertices, then dermis::evaluate) on the
-// Khronos skinned samples, at several animation times and refinement levels.
+// GPU skinning + stencil refinement against the CPU reference (dermis::skinVertices, then dermis::evaluate)
+// on the Khronos skinned samples, at several animation times and refinement levels.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -30,7 +30,8 @@ class SkinRefine : public ::testing::TestWithParam<SkinRefineCase> {};
 
 std::vector<gpu::Vertex> readVertices(rhi::Device& device, const GpuMesh& mesh, rhi::CommandList& list) {
   const uint64_t bytes = uint64_t(mesh.vertexCount) * sizeof(gpu::Vertex);
-  auto readback = device.createBuffer({bytes, rhi::BufferUsage::Readback | rhi::BufferUsage::CopyDst, "readback"});
+  auto readback =
+      device.createBuffer({bytes, rhi::BufferUsage::Readback | rhi::BufferUsage::CopyDst, "readback"});
   EXPECT_TRUE(readback.ok());
   rhi::OwnedBuffer buffer(device, readback.value());
   list.transition(mesh.vertices.get(), rhi::ResourceState::CopySrc);
@@ -91,7 +92,8 @@ TEST_P(SkinRefine, GpuMatchesCpuReferenceAtSeveralTimes) {
       expectedPositions = skinned->positions;
       expectedNormals = skinned->normals;
     } else {
-      auto skinnedCage = skinVertices(character.cage.positions, {}, character.cage.joints, character.cage.weights, joints);
+      auto skinnedCage =
+          skinVertices(character.cage.positions, {}, character.cage.joints, character.cage.weights, joints);
       ASSERT_TRUE(skinnedCage.ok()) << skinnedCage.error().describe();
       auto refined = evaluate(topology, skinnedCage->positions, character.cage.uvs);
       ASSERT_TRUE(refined.ok()) << refined.error().describe();
@@ -109,7 +111,8 @@ TEST_P(SkinRefine, GpuMatchesCpuReferenceAtSeveralTimes) {
     double positionError = 0.0, normalError = 0.0;
     for (size_t v = 0; v < gpu.size(); ++v) {
       for (int c = 0; c < 3; ++c) {
-        positionError = std::max(positionError, std::abs(double(gpu[v].position[c]) - expectedPositions[v][c]));
+        positionError =
+            std::max(positionError, std::abs(double(gpu[v].position[c]) - expectedPositions[v][c]));
         normalError = std::max(normalError, std::abs(double(gpu[v].normal[c]) - expectedNormals[v][c]));
       }
     }

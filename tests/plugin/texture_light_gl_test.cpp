@@ -2,8 +2,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"

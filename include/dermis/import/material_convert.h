@@ -20,9 +20,9 @@ namespace dermis::import {
 // was not loaded (ImportOptions::loadTextures off) is a MaterialInvalid error naming it, as is a map whose
 // pixels do not match its extents or that has too few channels.
 struct ConvertOptions {
-  // Store the tangent-space normal map as BC5 (RGTC2) blocks with a full mip chain, compressed here on the CPU
-  // (half the memory of RG8; z is rebuilt in the shader). Off: hand the vectors over and let the plugin upload
-  // RG8. Maps whose sides are not multiples of 4 always take the RG8 route.
+  // Store the tangent-space normal map as BC5 (RGTC2) blocks with a full mip chain, compressed here on the
+  // CPU (half the memory of RG8; z is rebuilt in the shader). Off: hand the vectors over and let the plugin
+  // upload RG8. Maps whose sides are not multiples of 4 always take the RG8 route.
   bool compressNormalMap = true;
 };
 

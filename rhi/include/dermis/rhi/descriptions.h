@@ -12,11 +12,10 @@
 namespace dermis::rhi {
 
 template <class E>
-constexpr E operator|(E a, E b)
-  requires std::is_enum_v<E> && requires { E::FlagsTag; }
-{
-  return E(std::underlying_type_t<E>(a) | std::underlying_type_t<E>(b));
+constexpr E operator|(E a, E b) requires std::is_enum_v<E> && requires {
+  E::FlagsTag;
 }
+{ return E(std::underlying_type_t<E>(a) | std::underlying_type_t<E>(b)); }
 template <class E>
 constexpr bool hasFlag(E set, E flag) {
   return (std::underlying_type_t<E>(set) & std::underlying_type_t<E>(flag)) != 0;

@@ -41,7 +41,8 @@ class Device {
   virtual const DeviceInfo& info() const = 0;
 
   // -- creation (errors name the object by debugName) --
-  virtual Result<BufferHandle> createBuffer(const BufferDesc& desc, std::span<const std::byte> initialData = {}) = 0;
+  virtual Result<BufferHandle> createBuffer(const BufferDesc& desc,
+                                            std::span<const std::byte> initialData = {}) = 0;
   virtual Result<TextureHandle> createTexture(const TextureDesc& desc) = 0;
   virtual Result<SamplerHandle> createSampler(const SamplerDesc& desc) = 0;
   virtual Result<ShaderHandle> createShader(const ShaderDesc& desc) = 0;
@@ -72,7 +73,8 @@ class Device {
   // -- readback (after waitIdle) --
   virtual Status readBuffer(BufferHandle buffer, uint64_t offset, std::span<std::byte> out) = 0;
   // Nanoseconds, one per query written.
-  virtual Result<std::vector<uint64_t>> readTimestamps(QueryPoolHandle pool, uint32_t first, uint32_t count) = 0;
+  virtual Result<std::vector<uint64_t>> readTimestamps(QueryPoolHandle pool, uint32_t first,
+                                                       uint32_t count) = 0;
 
   // Every message of this device goes to the callback (default: stderr for warnings and errors).
   virtual void setLogCallback(LogCallback callback) = 0;

@@ -31,7 +31,9 @@ struct FormatInfo {
 };
 
 const FormatInfo& formatInfo(Format format);
-inline const char* formatName(Format format) { return formatInfo(format).name; }
+inline const char* formatName(Format format) {
+  return formatInfo(format).name;
+}
 
 // Bytes of one mip level of width x height, tightly packed (whole blocks for compressed formats).
 uint64_t textureLevelBytes(Format format, uint32_t width, uint32_t height);

@@ -14,7 +14,7 @@ const char* logLevelName(LogLevel level);
 
 struct LogMessage {
   LogLevel level = LogLevel::Info;
-  uint32_t id = 0;             // stable number (see Error::id)
+  uint32_t id = 0;              // stable number (see Error::id)
   const char* idName = "none";  // its dotted name
   std::string_view text;
 };

@@ -44,7 +44,7 @@ Error makeError(ErrorCode code, MessageId id, std::string message);
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Result(T value) : state_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
   Result(Error error) : state_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
 
   bool ok() const { return state_.index() == 0; }
@@ -95,21 +95,24 @@ class [[nodiscard]] Result<void> {
 
 using Status = Result<void>;
 
-inline Status okStatus() { return {}; }
+inline Status okStatus() {
+  return {};
+}
 
 }  // namespace dermis::rhi
 
 // Propagate an error from an expression returning Result<...>/Status.
-#define DERMIS_TRY(expr)                                    \
-  do {                                                      \
-    auto dermis_try_result_ = (expr);                       \
+#define DERMIS_TRY(expr)                                             \
+  do {                                                               \
+    auto dermis_try_result_ = (expr);                                \
     if (!dermis_try_result_.ok()) return dermis_try_result_.error(); \
   } while (0)
 
 #define DERMIS_CONCAT_INNER_(a, b) a##b
 #define DERMIS_CONCAT_(a, b) DERMIS_CONCAT_INNER_(a, b)
 // Bind the value of a Result<T> expression to `lhs`, or return its error.
-#define DERMIS_ASSIGN_OR_RETURN(lhs, expr) DERMIS_ASSIGN_OR_RETURN_IMPL_(DERMIS_CONCAT_(dermis_r_, __LINE__), lhs, expr)
+#define DERMIS_ASSIGN_OR_RETURN(lhs, expr) \
+  DERMIS_ASSIGN_OR_RETURN_IMPL_(DERMIS_CONCAT_(dermis_r_, __LINE__), lhs, expr)
 #define DERMIS_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
   auto tmp = (expr);                                  \
   if (!tmp.ok()) return tmp.error();                  \

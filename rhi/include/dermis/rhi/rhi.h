@@ -8,5 +8,5 @@
 #include "dermis/rhi/handles.h"
 #include "dermis/rhi/log.h"
 #include "dermis/rhi/message_id.h"
-#include "dermis/rhi/result.h"
 #include "dermis/rhi/owned.h"
+#include "dermis/rhi/result.h"

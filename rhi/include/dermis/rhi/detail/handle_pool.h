@@ -39,7 +39,8 @@ class HandlePool {
 
   // True when the handle named a live object (a destroyed handle reads as "was once valid").
   bool wasIssued(HandleT handle) const {
-    return !handle.isNull() && handle.index < slots_.size() && handle.generation <= slots_[handle.index].generation;
+    return !handle.isNull() && handle.index < slots_.size() &&
+           handle.generation <= slots_[handle.index].generation;
   }
 
   // Removes and returns the object; false if the handle was not live.
