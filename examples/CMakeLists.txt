@@ -1,6 +1,9 @@
 # Example hosts: dermis-render (headless CLI), dermis-view (GLFW window) and dermis-bench (GPU time per pass).
-add_subdirectory(render)
 add_subdirectory(bench)
-if(DERMIS_WITH_GLFW)
-  add_subdirectory(view)
+# dermis-render and dermis-view load glTF scenes and write images, so they need the import library.
+if(DERMIS_WITH_IMPORT)
+  add_subdirectory(render)
+  if(DERMIS_WITH_GLFW)
+    add_subdirectory(view)
+  endif()
 endif()
