@@ -72,3 +72,8 @@ dermis_add_test(dermis_final_pass_mock_tests LABEL unit
   SOURCES final_pass_mock_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_mock)
 target_include_directories(dermis_final_pass_mock_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
+# Renderer::recordFrame's whole stream on the mock RHI (no GPU).
+dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
+  SOURCES renderer_frame_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)

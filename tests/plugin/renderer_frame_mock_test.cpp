@@ -1,0 +1,93 @@
+// Renderer::recordFrame on the mock RHI: the recorded stream holds the passes the settings ask for, in order,
+// with zero validation faults, and leaves out what they switch off.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "dermis/default_scene.h"
+#include "dermis/renderer.h"
+#include "dermis/rhi/mock/mock_device.h"
+#include "dermis/rhi/owned.h"
+
+namespace dermis {
+namespace {
+
+using rhi::mock::BeginDebugLabelCall;
+
+struct FrameOnMock : ::testing::Test {
+  void SetUp() override {
+    device = rhi::mock::createMockDevice();
+    auto made = Renderer::create(*device);
+    ASSERT_TRUE(made.ok()) << made.error().describe();
+    renderer = std::move(made.value());
+    CharacterDesc desc;
+    desc.name = "head";
+    desc.cage = makeDefaultHeadCage();
+    desc.subdivision.level = 1;
+    desc.material = makeDefaultHeadMaterial(64);
+    desc.lightTextureWidth = desc.lightTextureHeight = 128;
+    auto id = renderer->addCharacter(desc);
+    ASSERT_TRUE(id.ok()) << id.error().describe();
+    character = id.value();
+    color = rhi::OwnedTexture(
+        *device, device
+                     ->createTexture({64, 64, 1, rhi::Format::RGBA16F,
+                                      rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled, "color"})
+                     .value());
+    depth = rhi::OwnedTexture(
+        *device,
+        device->createTexture({64, 64, 1, rhi::Format::D32F, rhi::TextureUsage::DepthTarget, "depth"})
+            .value());
+  }
+
+  // The top-level pass labels of one recorded frame, in order.
+  std::vector<std::string> recordFrame(const RenderSettings& settings) {
+    device->clearCalls();
+    auto list = device->createCommandList();
+    EXPECT_TRUE(list.ok());
+    Camera camera;
+    camera.position = {0.0f, 0.0f, 0.6f};
+    const FrameTarget target{color.get(), rhi::Format::RGBA16F, depth.get(), 64, 64,
+                             true,        glm::vec4(0, 0, 0, 1)};
+    const std::vector<Light> lights = makeDefaultLights();
+    auto recorded = renderer->recordFrame(*list.value(), camera, lights, settings, target);
+    EXPECT_TRUE(recorded.ok()) << recorded.error().describe();
+    auto submitted = device->submit(*list.value());
+    EXPECT_TRUE(submitted.ok()) << (submitted.ok() ? "" : submitted.error().describe());
+    EXPECT_TRUE(device->faults().empty()) << device->dumpFaults();
+    std::vector<std::string> labels;
+    for (const BeginDebugLabelCall* call : device->callsOf<BeginDebugLabelCall>())
+      if (call->label.rfind("dermis.", 0) == 0 && call->label.rfind("dermis.character.", 0) != 0)
+        labels.push_back(call->label.substr(0, call->label.find('+')));
+    return labels;
+  }
+
+  std::unique_ptr<rhi::mock::MockDevice> device;
+  std::unique_ptr<Renderer> renderer;
+  CharacterId character;
+  rhi::OwnedTexture color, depth;
+};
+
+TEST_F(FrameOnMock, FullFrameRecordsEveryPassInOrderWithoutFaults) {
+  const std::vector<std::string> expected{"dermis.shadow", "dermis.texture_light", "dermis.dilation",
+                                          "dermis.blur", "dermis.final"};
+  EXPECT_EQ(recordFrame(RenderSettings{}), expected);
+  EXPECT_TRUE(renderer->debugTexture(character, DebugView::ShadowMap).ok());
+}
+
+TEST_F(FrameOnMock, SwitchedOffFeaturesAreNotRecordedAndTheShadowMapIsFreed) {
+  ASSERT_FALSE(recordFrame(RenderSettings{}).empty());
+  const uint64_t withShadows = device->liveTextureBytes();
+  RenderSettings settings;
+  settings.shadows = false;
+  settings.dilation = false;
+  settings.blur = false;
+  const std::vector<std::string> expected{"dermis.texture_light", "dermis.final"};
+  EXPECT_EQ(recordFrame(settings), expected);
+  EXPECT_EQ(withShadows - device->liveTextureBytes(), rhi::textureLevelBytes(rhi::Format::D32F, 1024, 1024));
+  EXPECT_FALSE(renderer->debugTexture(character, DebugView::ShadowMap).ok());
+}
+
+}  // namespace
+}  // namespace dermis
