@@ -1,4 +1,5 @@
 # Example hosts: dermis-render (headless CLI), dermis-view (GLFW window) and dermis-bench (GPU time per pass).
+add_subdirectory(common)
 add_subdirectory(bench)
 # dermis-render and dermis-view load glTF scenes and write images, so they need the import library.
 if(DERMIS_WITH_IMPORT)

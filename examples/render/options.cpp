@@ -1,28 +1,15 @@
 #include "options.h"
 
+#include "cli.h"
+#include "dermis/subdiv.h"
+
 #include <charconv>
 #include <cmath>
 
 namespace dermis::render {
-namespace {
-
-Error optionError(std::string message) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, std::move(message));
-}
-
-bool parseUnsigned(std::string_view text, uint32_t& out) {
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size();
-}
-
-bool parseExtent(const std::string& text, uint32_t& width, uint32_t& height) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos) return false;
-  return parseUnsigned(std::string_view(text).substr(0, x), width) &&
-         parseUnsigned(std::string_view(text).substr(x + 1), height);
-}
-
-}  // namespace
+using cli::optionError;
+using cli::parseExtent;
+using cli::parseUnsigned;
 
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
@@ -70,8 +57,9 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
         return optionError("--size '" + extent + "' is not WxH with each side in 1..16384");
     } else if (arg == "--level") {
       DERMIS_ASSIGN_OR_RETURN(std::string level, value());
-      if (!parseUnsigned(level, options.level) || options.level > 6)
-        return optionError("--level '" + level + "' is not a whole number in 0..6");
+      if (!parseUnsigned(level, options.level) || options.level > kMaxSubdivLevel)
+        return optionError("--level '" + level + "' is not a whole number in 0.." +
+                           std::to_string(kMaxSubdivLevel));
     } else if (arg == "--light-texture") {
       DERMIS_ASSIGN_OR_RETURN(std::string size, value());
       if (!parseUnsigned(size, options.lightTexture) || options.lightTexture < 16 ||

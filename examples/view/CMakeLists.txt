@@ -21,6 +21,6 @@ add_executable(dermis-view
 # sit in its backends/ folder, added as SYSTEM too so -Werror stays on our code. libimgui.a holds the GLFW and
 # OpenGL 3 backends; the latter brings its own loader, which dlopens libGL.so.1.
 target_include_directories(dermis-view SYSTEM PRIVATE "${DERMIS_IMGUI_INCLUDEDIR}/backends")
-target_link_libraries(dermis-view PRIVATE
+target_link_libraries(dermis-view PRIVATE dermis_example_cli
   dermis::glfw dermis::import dermis::image dermis::glad PkgConfig::DERMIS_IMGUI ${CMAKE_DL_LIBS})
 dermis_set_warnings(dermis-view)

@@ -1,31 +1,16 @@
 #include "options.h"
 
+#include "cli.h"
+
 #include <algorithm>
-#include <charconv>
 #include <iterator>
 
 #include "dermis/subdiv.h"
 
 namespace dermis::view {
-namespace {
-
-Error optionError(std::string message) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, std::move(message));
-}
-
-bool parseNumber(const char* begin, const char* end, uint32_t& out) {
-  auto [ptr, ec] = std::from_chars(begin, end, out);
-  return ec == std::errc() && ptr == end && begin != end;
-}
-
-bool parseExtent(const std::string& text, uint32_t& width, uint32_t& height) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos) return false;
-  return parseNumber(text.data(), text.data() + x, width) &&
-         parseNumber(text.data() + x + 1, text.data() + text.size(), height);
-}
-
-}  // namespace
+using cli::optionError;
+using cli::parseExtent;
+using cli::parseUnsigned;
 
 const char* usage() {
   return "usage: dermis-view [FILE.glb|FILE.gltf] [options]\n"
@@ -60,8 +45,7 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
     } else if (arg == "--level") {
       DERMIS_ASSIGN_OR_RETURN(std::string level, value());
-      if (!parseNumber(level.data(), level.data() + level.size(), options.level) ||
-          options.level > kMaxSubdivLevel)
+      if (!parseUnsigned(level, options.level) || options.level > kMaxSubdivLevel)
         return optionError("--level '" + level + "' is not a whole number in 0.." +
                            std::to_string(kMaxSubdivLevel));
     } else if (arg == "--size") {
@@ -71,7 +55,7 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
         return optionError("--size '" + extent + "' is not WxH with each side in 1..16384");
     } else if (arg == "--frames") {
       DERMIS_ASSIGN_OR_RETURN(std::string frames, value());
-      if (!parseNumber(frames.data(), frames.data() + frames.size(), options.frames) || options.frames == 0)
+      if (!parseUnsigned(frames, options.frames) || options.frames == 0)
         return optionError("--frames '" + frames + "' is not a whole number of at least 1");
     } else if (arg == "--screenshot") {
       DERMIS_ASSIGN_OR_RETURN(options.screenshot, value());

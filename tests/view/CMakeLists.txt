@@ -19,7 +19,7 @@ set_tests_properties(view.smoke PROPERTIES LABELS view SKIP_RETURN_CODE 77 TIMEO
 dermis_add_test(dermis_view_unit_tests LABEL unit
   SOURCES view_options_test.cpp orbit_camera_test.cpp
           "${PROJECT_SOURCE_DIR}/examples/view/options.cpp" "${PROJECT_SOURCE_DIR}/examples/view/orbit_camera.cpp"
-  LIBRARIES dermis::dermis)
+  LIBRARIES dermis::dermis dermis_example_cli)
 target_include_directories(dermis_view_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/view")
 
 # rhi::gl::nativeTexture, the GL backend's hook the viewer presents through.

@@ -1,0 +1,5 @@
+# Helpers the example hosts share (command-line parsing).
+add_library(dermis_example_cli STATIC cli.cpp)
+target_include_directories(dermis_example_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis_example_cli PUBLIC dermis::dermis)
+dermis_set_warnings(dermis_example_cli)
