@@ -4,6 +4,7 @@
 add_library(dermis STATIC
   core/character_geometry.cpp
   core/default_scene.cpp
+  core/diffusion_profile.cpp
   core/frame.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp

@@ -77,3 +77,7 @@ target_include_directories(dermis_final_pass_mock_tests PRIVATE "${PROJECT_SOURC
 dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
   SOURCES renderer_frame_mock_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_mock)
+
+dermis_add_test(dermis_diffusion_profile_tests LABEL unit
+  SOURCES diffusion_profile_test.cpp
+  LIBRARIES dermis::dermis)
