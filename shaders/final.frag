@@ -1,14 +1,30 @@
 #version 450
 // Final camera pass, fragment stage: blurred texture-space light times base colour, plus normal-mapped
 // Blinn-Phong specular. Defines (from FinalPass): DERMIS_SPECULAR, DERMIS_NORMAL_MAP (needs DERMIS_SPECULAR),
-// DERMIS_TONEMAP.
+// DERMIS_TONEMAP, and DERMIS_DIRECT_LIGHT: no light texture (subsurface off), the irradiance is computed per
+// pixel as the texture-space pass would (skin_irradiance.glsl), with DERMIS_SHADOWS (+ DERMIS_PCF_TAPS) and
+// DERMIS_FORWARD_SCATTER as in texture_light.frag.
 #include "include/dermis/final_params.glsl"
 #include "include/dermis/math.glsl"
 #include "include/dermis/normal_map.glsl"
 #include "include/dermis/specular.glsl"
 #include "include/dermis/tonemap.glsl"
 
+#ifdef DERMIS_DIRECT_LIGHT
+#include "include/dermis/skin_irradiance.glsl"
+// Must match dermis::gpu::FinalDirectUniforms (src/core/gpu_types.h) under std140.
+layout(std140, binding = 5) uniform FinalDirectParams {
+  mat4 shadowViewProjection;  // world to the key light's clip space (depth [0, 1])
+  vec4 shadow;                // as TextureLightParams.shadow
+  vec4 shadowFilter;          // x: PCF disc radius in shadow-map uv
+  vec4 scatter;               // x: forward-scatter strength, y: Fresnel reflectance at normal incidence
+} direct;
+#ifdef DERMIS_SHADOWS
+layout(binding = 6) uniform sampler2DShadow shadowMap;
+#endif
+#else
 layout(binding = 1) uniform sampler2D lightTexture;
+#endif
 layout(binding = 2) uniform sampler2D baseColorMap;
 #ifdef DERMIS_SPECULAR
 layout(binding = 3) uniform sampler2D specularMap;
@@ -25,7 +41,22 @@ layout(location = 3) in vec4 worldTangent;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+#ifdef DERMIS_DIRECT_LIGHT
+  vec3 surfaceNormal = dermisSafeNormalize(worldNormal, vec3(0.0, 0.0, 1.0));
+  vec3 viewDirection = dermisSafeNormalize(params.camera.xyz - worldPosition, surfaceNormal);
+  float keyFactor = 1.0;
+#ifdef DERMIS_SHADOWS
+  // The variant is compiled only when a key light exists (lightInfo.y >= 0).
+  keyFactor = dermisKeyLightFactor(shadowMap, params.lights[max(params.lightInfo.y, 0)], direct.shadowViewProjection,
+                                   direct.shadow, direct.shadowFilter.x, worldPosition, surfaceNormal);
+#endif
+  // Clamped as the half-float light texture clamps it, so both paths agree where a point light sits on the skin.
+  vec3 irradiance = min(dermisSkinIrradiance(params.lights, params.lightInfo.x, params.lightInfo.y, keyFactor,
+                                             worldPosition, surfaceNormal, viewDirection, direct.scatter.xy),
+                        vec3(65504.0));
+#else
   vec3 irradiance = texture(lightTexture, uv).rgb;
+#endif
   vec3 color = (texture(baseColorMap, uv) * params.baseColorFactor).rgb * irradiance;
 
 #ifdef DERMIS_SPECULAR

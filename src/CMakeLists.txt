@@ -5,6 +5,8 @@ add_library(dermis STATIC
   core/character_geometry.cpp
   core/default_scene.cpp
   core/frame.cpp
+  core/frame_plan.cpp
+  core/frame_plan_format.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp
   core/mesh.cpp

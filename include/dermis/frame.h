@@ -40,6 +40,10 @@ struct RenderSettings {
   enum class BlurImplementation : uint8_t { Compute, Fragment };
   BlurImplementation blurImplementation = BlurImplementation::Compute;
   float forwardScatter = 0.0f;  // strength of the fresnel * V.L term; 0 switches it off
+  // Without subsurface (blur off, or a zero blur radius everywhere) the final pass lights each pixel itself
+  // and no light texture, dilation or blur exists. false keeps the texture-space path (to compare the two,
+  // or to look at the light texture).
+  bool directLightingWithoutBlur = true;
   // Final pass.
   bool specular = true;
   bool normalMap = true;

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "dermis/frame.h"
+#include "dermis/frame_plan.h"
 #include "dermis/lights.h"
 #include "dermis/material.h"
 #include "dermis/mesh.h"
@@ -31,8 +32,15 @@ struct CharacterDesc {
   uint32_t jointCount = 0;    // joints of the skin (ControlMesh::joints index them); 0 for a static mesh
   // Applied after skinning. glTF skinned meshes come out of skinning in world space: pass identity for them.
   glm::mat4 modelToWorld{1.0f};
-  uint32_t lightTextureWidth = 1024;  // texels of the texture-space light texture
+  uint32_t lightTextureWidth = 1024;  // texels of the texture-space light texture (the largest, see below)
   uint32_t lightTextureHeight = 1024;
+  // Light-texture size from screen coverage: with a minimum extent > 0, each frame's plan picks the largest
+  // power-of-two division of lightTextureWidth x lightTextureHeight whose longer side is still >=
+  // lightTexelsPerPixel times the character's projected diameter in target pixels, never below this minimum
+  // (so a distant head does not get 2048^2). It shrinks only once the wanted size is 20% below the next
+  // smaller one, so a character at a steady distance does not flap between sizes. 0 keeps the size fixed.
+  uint32_t minLightTextureExtent = 0;
+  float lightTexelsPerPixel = 2.0f;
   Material material;  // every texture optional: see material.h for the defaults
 };
 
@@ -64,9 +72,17 @@ class Renderer {
   // The character's light texture: RGBA16F, irradiance in rgb, coverage in alpha.
   Result<rhi::TextureHandle> lightTexture(CharacterId id) const;
 
+  // The plan recordFrame would execute for these arguments now: per character the passes it records (and
+  // why each left-out one is omitted), their shader variants, the resources with sizes. Nothing is recorded
+  // or allocated. Errors are those recordFrame returns for invalid arguments.
+  Result<FramePlan> plan(const Camera& camera, std::span<const Light> lights, const RenderSettings& settings,
+                         const FrameTarget& target) const;
+
   // Records a whole frame into `list`: for every character its posing, shadow map, texture-space lighting,
-  // dilation and blur, then the final pass into `target`. Only what `settings` and the scene need is
-  // recorded.
+  // dilation and blur, then the final pass into `target`, as plan() describes it: only what `settings` and
+  // the scene need is recorded, and a character whose light texture inputs (pose, transform, lights,
+  // settings, and the camera when forward scatter is on) did not change since the last recorded frame
+  // records only its final pass. That reuse assumes every recorded list is submitted, in order.
   Status recordFrame(rhi::CommandList& list, const Camera& camera, std::span<const Light> lights,
                      const RenderSettings& settings, const FrameTarget& target);
 

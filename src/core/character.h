@@ -2,6 +2,7 @@
 // the last frame produced (for debug views).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "core/character_geometry.h"
 #include "core/gpu_material.h"
+#include "core/light_texture_inputs.h"
 #include "passes/dilation_pass.h"
 
 namespace dermis {
@@ -17,23 +19,37 @@ struct Character {
   std::string name;
   CharacterGeometry geometry;
   GpuMaterial material;
-  // The cage and its influences, kept for CPU bounds of the current pose: a subdivision surface lies inside the
-  // convex hull of its control points, so the (skinned) cage bounds the refined surface.
+  // The cage and its influences, kept for CPU bounds of the current pose: a subdivision surface lies inside
+  // the convex hull of its control points, so the (skinned) cage bounds the refined surface.
   std::vector<glm::vec3> cagePositions;
   std::vector<glm::uvec4> cageJoints;
   std::vector<glm::vec4> cageWeights;
   std::vector<glm::mat4> jointMatrices;  // empty until the host poses a skinned character
   glm::mat4 modelToWorld{1.0f};
 
-  uint32_t lightWidth = 0, lightHeight = 0;
-  rhi::OwnedTexture light;    // always
-  rhi::OwnedTexture dilated;  // created on the first frame that dilates
-  rhi::OwnedTexture blurred;  // created on the first frame that blurs
-  DilationPass::SeedBuffers seeds;
-  rhi::OwnedTexture shadowMap;  // sized by RenderSettings::shadowMapSize, reallocated when that changes
-  uint32_t shadowMapSize = 0;
+  // Light-texture sizing (CharacterDesc): the largest size, and the coverage-driven minimum (0: fixed).
+  uint32_t maxLightWidth = 0, maxLightHeight = 0;
+  uint32_t minLightExtent = 0;
+  float lightTexelsPerPixel = 2.0f;
 
-  // What the last recorded frame produced.
+  // The textures the texture-space passes write, all lightWidth x lightHeight; each exists only while the
+  // frame plan uses it (the plan frees what it stops using and reallocates on a size change).
+  uint32_t lightWidth = 0, lightHeight = 0;
+  rhi::OwnedTexture light;
+  rhi::OwnedTexture dilated;
+  rhi::OwnedTexture blurred;
+  DilationPass::SeedBuffers seeds;
+
+  // Change detection: bumped by setJointMatrices and setTransform (the material cannot change after
+  // addCharacter). skinnedPoseVersion is the pose the vertex buffer holds.
+  uint64_t poseVersion = 1;
+  uint64_t transformVersion = 1;
+  uint64_t skinnedPoseVersion = 0;
+  // What the texture the final pass reads (light, dilated or blurred) was computed from; empty when it holds
+  // nothing reusable.
+  std::optional<LightTextureInputs> lit;
+
+  // What the last recorded frame produced (the shadow map is shared: it holds the last shadowed character's).
   bool frameHadShadow = false;
   bool frameHadDilation = false;
   bool frameHadBlur = false;

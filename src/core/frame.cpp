@@ -1,11 +1,11 @@
-// Recording a frame: per character its posing, shadow map, texture-space lighting, dilation and blur, then
-// the final pass into the host's target. Only what the settings and the scene need is recorded.
+// Executing the frame plan (frame_plan.cpp): per character its posing, shadow map, texture-space lighting,
+// dilation and blur, then the final pass into the host's target, each only where the plan runs it. Resources
+// follow the plan: created when it first needs them, reallocated when their size changes, freed when it no
+// longer uses them.
 #include <algorithm>
 #include <cmath>
 
 #include "core/renderer_impl.h"
-#include "core/shadow_fit.h"
-#include "dermis/skeleton.h"
 
 namespace dermis {
 namespace {
@@ -31,45 +31,54 @@ class PassTimer {
   TimingFrame* frame_;
 };
 
-const Light* keyLight(std::span<const Light> lights) {
-  for (const Light& light : lights)
-    if (light.castsShadows) return &light;
-  return nullptr;
-}
-
-Status checkSettings(const RenderSettings& s) {
-  auto bad = [](std::string what) { return rendererError(MessageId::RendererSettings, std::move(what)); };
-  if (s.shadows &&
-      (s.shadowMapSize == 0 || s.shadowPcfTaps == 0 || s.shadowPcfTaps > TextureLightPass::kMaxPcfTaps))
-    return bad("shadowMapSize must be > 0 and shadowPcfTaps in 1.." +
-               std::to_string(TextureLightPass::kMaxPcfTaps));
-  if (!(s.faceShadowFactor >= 0.0f && s.faceShadowFactor <= 1.0f))
-    return bad("faceShadowFactor must be in [0, 1]");
-  if (!(s.blurRadiusTexels >= 0.0f && s.blurRadiusTexels <= 4096.0f))
-    return bad("blurRadiusTexels must be in [0, 4096]");
-  for (int c = 0; c < 3; ++c)
-    if (!(s.blurChannelScale[c] >= 0.0f && s.blurChannelScale[c] <= 16.0f))
-      return bad("blurChannelScale components must be in [0, 16]");
-  if (!(s.forwardScatter >= 0.0f && std::isfinite(s.forwardScatter)))
-    return bad("forwardScatter must be >= 0");
-  return okStatus();
-}
-
-// The key light's view of a character: its world-space bounding sphere in the current pose. Bounding the cage
-// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per frame.
-Result<BoundingSphere> characterBounds(const Character& c) {
-  if (!c.geometry.isSkinned()) return boundingSphere(c.cagePositions, c.modelToWorld);
-  DERMIS_ASSIGN_OR_RETURN(SkinnedVertices skinned,
-                          skinVertices(c.cagePositions, {}, c.cageJoints, c.cageWeights, c.jointMatrices));
-  return boundingSphere(skinned.positions, c.modelToWorld);
-}
-
 Result<rhi::OwnedTexture> lightLikeTexture(rhi::Device& device, const Character& c, rhi::TextureUsage usage,
                                            const char* suffix) {
   return rhi::own(device,
                   device.createTexture({c.lightWidth, c.lightHeight, 1, TextureLightPass::kLightFormat,
                                         usage | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc,
                                         c.name + suffix}));
+}
+
+// Makes the character's textures those `plan` uses: the light texture at the planned size (none with direct
+// lighting), the dilation target and seeds only while it dilates, the blur target only while it blurs. A size
+// change reallocates all of them; textures the plan stops using are freed. Whatever changes, the cached
+// lighting is forgotten.
+Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan) {
+  const bool dilates = plan.keepsDilated;
+  const bool blurs = plan.keepsBlurred;
+  const bool resized = plan.lightWidth != c.lightWidth || plan.lightHeight != c.lightHeight;
+  if (resized || !plan.lightWidth) {
+    c.light.reset();
+    c.dilated.reset();
+    c.blurred.reset();
+    c.seeds = {};
+    c.lit.reset();
+    c.lightWidth = plan.lightWidth;
+    c.lightHeight = plan.lightHeight;
+  }
+  if (!plan.lightWidth) return okStatus();
+  if (!c.light) {
+    DERMIS_ASSIGN_OR_RETURN(c.light, lightLikeTexture(device, c, rhi::TextureUsage::RenderTarget, ".light"));
+  }
+  if (!dilates && c.dilated) {
+    c.dilated.reset();
+    c.seeds = {};
+    c.lit.reset();
+  } else if (dilates && !c.dilated) {
+    DERMIS_ASSIGN_OR_RETURN(c.dilated, lightLikeTexture(device, c, rhi::TextureUsage::Storage, ".dilated"));
+    DERMIS_ASSIGN_OR_RETURN(c.seeds,
+                            DilationPass::createSeedBuffers(device, c.lightWidth, c.lightHeight, c.name));
+  }
+  if (!blurs && c.blurred) {
+    c.blurred.reset();
+    c.lit.reset();
+  } else if (blurs && !c.blurred) {
+    // Both usages, so switching the implementation between frames needs no reallocation.
+    DERMIS_ASSIGN_OR_RETURN(
+        c.blurred, lightLikeTexture(device, c, rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,
+                                    ".blurred"));
+  }
+  return okStatus();
 }
 
 }  // namespace
@@ -87,6 +96,18 @@ Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id,
           MessageId::RendererSettings,
           "character '" + character->name + "' is skinned but has no pose: call setJointMatrices");
     DERMIS_TRY(character->geometry.record(list, impl_->skinning, impl_->refine, character->jointMatrices));
+    character->skinnedPoseVersion = character->poseVersion;
+  }
+  // This overwrites the light texture a frame may have cached; a plan that left it out brings it back at
+  // the size the character was last lit at (its largest before any frame).
+  character->lit.reset();
+  if (!character->light) {
+    if (!character->lightWidth) {
+      character->lightWidth = character->maxLightWidth;
+      character->lightHeight = character->maxLightHeight;
+    }
+    DERMIS_ASSIGN_OR_RETURN(character->light, lightLikeTexture(*impl_->device, *character,
+                                                               rhi::TextureUsage::RenderTarget, ".light"));
   }
   TextureLightPass::Inputs inputs;
   inputs.mesh = &character->geometry.mesh();
@@ -105,19 +126,19 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
                              const RenderSettings& settings, const FrameTarget& target) {
   Impl& r = *impl_;
   rhi::Device& device = *r.device;
-  if (lights.size() > size_t(kMaxLights))
-    return makeError(ErrorCode::InvalidArgument, MessageId::RendererLights,
-                     std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
-                         " are supported");
-  DERMIS_TRY(checkSettings(settings));
-  const FinalPass::Output output =
-      settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
-  if (target.color.isNull() || target.depth.isNull() || target.width == 0 || target.height == 0 ||
-      target.colorFormat != FinalPass::colorFormat(output))
-    return rendererError(MessageId::RendererTarget,
-                         std::string("the frame target needs a colour texture of format ") +
-                             rhi::formatName(FinalPass::colorFormat(output)) + " (toneMap " +
-                             (settings.toneMap ? "on" : "off") + "), a D32F depth texture and a size > 0");
+  DERMIS_ASSIGN_OR_RETURN(PlannedFrame frame, r.planFrame(camera, lights, settings, target));
+  const FramePlan& plan = frame.plan;
+
+  // The shared shadow map follows the plan: (re)allocated at its size, freed when no light casts shadows.
+  if (plan.shadowMapSize != r.shadowMapSize) {
+    r.shadowMap.reset();
+    r.shadowMapSize = 0;
+    if (plan.shadowMapSize) {
+      DERMIS_ASSIGN_OR_RETURN(r.shadowMap,
+                              ShadowPass::createShadowMap(device, plan.shadowMapSize, "dermis.shadow"));
+      r.shadowMapSize = plan.shadowMapSize;
+    }
+  }
 
   TimingFrame* timing = nullptr;
   if (settings.timestamps) {
@@ -127,107 +148,92 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     timing->recorded = true;
   }
   PassTimer timer(list, timing);
-  const Light* key = settings.shadows ? keyLight(lights) : nullptr;
-  const float maxRadius =
-      settings.blur
-          ? settings.blurRadiusTexels * std::max({settings.blurChannelScale.x, settings.blurChannelScale.y,
-                                                  settings.blurChannelScale.z, 0.0f})
-          : 0.0f;
+  const Light* key = nullptr;
+  for (const Light& light : lights)
+    if (!key && light.castsShadows && plan.shadowMapSize) key = &light;
 
   bool firstCharacter = true;
-  for (auto& [id, c] : r.characters) {
+  for (size_t index = 0; index < plan.characters.size(); ++index) {
+    const CharacterPlan& p = plan.characters[index];
+    const PlannedCharacter& planned = frame.characters[index];
+    Character& c = r.characters.at(planned.id);
     rhi::ScopedDebugLabel label(list, "dermis.character." + c.name);
-    if (c.geometry.isSkinned()) {
-      if (c.jointMatrices.empty())
-        return rendererError(MessageId::RendererSettings,
-                             "character '" + c.name + "' is skinned but has no pose: call setJointMatrices");
+    DERMIS_TRY(fitTextures(device, c, p));
+
+    if (p.runs(PlannedPass::Skinning)) {
       Status posed = okStatus();
       timer.run("skinning", [&] { posed = c.geometry.record(list, r.skinning, r.refine, c.jointMatrices); });
       DERMIS_TRY(posed);
+      c.skinnedPoseVersion = c.poseVersion;
     }
 
-    TextureLightPass::Inputs light;
-    light.mesh = &c.geometry.mesh();
-    light.modelToWorld = c.modelToWorld;
-    light.lights = lights;
-    light.target = c.light.get();
-    light.width = c.lightWidth;
-    light.height = c.lightHeight;
-    light.cameraPosition = camera.position;
-    light.scatterStrength = settings.forwardScatter;
-    // A constant blur size of 1 needs no map lookup: the variant without it is compiled.
-    if (!c.material.blurSizeIsOne) light.blurSizeMap = c.material.blurSize.get();
-
-    c.frameHadShadow = false;
-    if (key) {
-      if (c.shadowMapSize != settings.shadowMapSize) {
-        DERMIS_ASSIGN_OR_RETURN(
-            c.shadowMap, ShadowPass::createShadowMap(device, settings.shadowMapSize, c.name + ".shadow"));
-        c.shadowMapSize = settings.shadowMapSize;
-      }
-      DERMIS_ASSIGN_OR_RETURN(BoundingSphere bounds, characterBounds(c));
+    TextureLightPass::Shadow shadow;
+    if (p.runs(PlannedPass::Shadow)) {
       DERMIS_ASSIGN_OR_RETURN(ShadowProjection projection,
-                              fitShadowProjection(*key, bounds.center, bounds.radius));
+                              fitShadowProjection(*key, planned.bounds->center, planned.bounds->radius));
       timer.run("shadow", [&] {
         r.shadow.record(list, {&c.geometry.mesh(), c.modelToWorld, projection.viewProjection(),
-                               c.shadowMap.get(), c.shadowMapSize});
+                               r.shadowMap.get(), r.shadowMapSize});
       });
-      light.shadow.map = c.shadowMap.get();
-      light.shadow.projection = projection;
-      light.shadow.size = c.shadowMapSize;
-      light.shadow.pcfTaps = settings.shadowPcfTaps;
-      if (settings.shadowPcfTaps > 1) light.shadow.normalOffsetTexels = light.shadow.pcfRadiusTexels + 1.5f;
-      light.shadow.faceShadowFactor = settings.faceShadowFactor;
-      c.frameHadShadow = true;
-    } else if (c.shadowMap) {
-      // Shadows went away: give the map back rather than keep it for a frame that may never come.
-      c.shadowMap.reset();
-      c.shadowMapSize = 0;
+      shadow.map = r.shadowMap.get();
+      shadow.projection = projection;
+      shadow.size = r.shadowMapSize;
+      shadow.pcfTaps = settings.shadowPcfTaps;
+      if (settings.shadowPcfTaps > 1) shadow.normalOffsetTexels = shadow.pcfRadiusTexels + 1.5f;
+      shadow.faceShadowFactor = settings.faceShadowFactor;
     }
-    DERMIS_TRY(r.textureLight.prepare(device, r.shaders, TextureLightPass::featuresOf(light)));
-    timer.run("texture_light", [&] { r.textureLight.record(list, light); });
 
-    rhi::TextureHandle diffuse = c.light.get();
-    c.frameHadDilation = settings.dilation;
-    if (settings.dilation) {
-      if (!c.dilated) {
-        DERMIS_ASSIGN_OR_RETURN(c.dilated,
-                                lightLikeTexture(device, c, rhi::TextureUsage::Storage, ".dilated"));
-        DERMIS_ASSIGN_OR_RETURN(c.seeds,
-                                DilationPass::createSeedBuffers(device, c.lightWidth, c.lightHeight, c.name));
-      }
-      DilationPass::Inputs dilate{diffuse,
-                                  c.dilated.get(),
-                                  c.seeds.ping.get(),
-                                  c.seeds.pong.get(),
-                                  c.lightWidth,
-                                  c.lightHeight,
-                                  uint32_t(std::ceil(maxRadius)) + 2};
-      timer.run("dilation", [&] { r.dilation.record(list, dilate); });
-      diffuse = c.dilated.get();
+    if (p.runs(PlannedPass::TextureLight)) {
+      TextureLightPass::Inputs light;
+      light.mesh = &c.geometry.mesh();
+      light.modelToWorld = c.modelToWorld;
+      light.lights = lights;
+      light.target = c.light.get();
+      light.width = c.lightWidth;
+      light.height = c.lightHeight;
+      light.cameraPosition = camera.position;
+      light.scatterStrength = settings.forwardScatter;
+      light.shadow = shadow;
+      // A constant blur size of 1 needs no map lookup: the variant without it is compiled.
+      if (p.textureLight.blurSizeMap) light.blurSizeMap = c.material.blurSize.get();
+      DERMIS_TRY(r.textureLight.prepare(device, r.shaders, TextureLightPass::featuresOf(light)));
+      timer.run("texture_light", [&] { r.textureLight.record(list, light); });
     }
-    c.frameHadBlur = settings.blur;
-    if (settings.blur) {
-      const bool fragment = settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
+    if (p.runs(PlannedPass::Dilation)) {
+      const uint32_t band =
+          uint32_t(std::ceil(p.blurRadiusTexels *
+                             std::max({settings.blurChannelScale.x, settings.blurChannelScale.y,
+                                       settings.blurChannelScale.z, 0.0f}))) +
+          2;
+      DilationPass::Inputs dilate{
+          c.light.get(), c.dilated.get(), c.seeds.ping.get(),       c.seeds.pong.get(),
+          c.lightWidth,  c.lightHeight,   p.keepsBlurred ? band : 2};
+      timer.run("dilation", [&] { r.dilation.record(list, dilate); });
+    }
+    // The one place the blur is invoked; the plan's blur entry names its variant.
+    if (p.runs(PlannedPass::Blur)) {
       DERMIS_ASSIGN_OR_RETURN(
           const BlurPass* blur,
-          r.blurPass(fragment ? BlurPass::Variant::Fragment : BlurPass::Variant::Compute, settings.blurTaps));
-      if (!c.blurred) {
-        // Both usages, so switching the implementation between frames needs no reallocation.
-        DERMIS_ASSIGN_OR_RETURN(
-            c.blurred,
-            lightLikeTexture(device, c, rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,
-                             ".blurred"));
-      }
-      BlurPass::Inputs inputs{diffuse,       c.blurred.get(),           c.lightWidth,
-                              c.lightHeight, settings.blurRadiusTexels, settings.blurChannelScale};
+          r.blurPass(p.blurFragment ? BlurPass::Variant::Fragment : BlurPass::Variant::Compute, p.blurTaps));
+      BlurPass::Inputs inputs{c.dilated ? c.dilated.get() : c.light.get(),
+                              c.blurred.get(),
+                              c.lightWidth,
+                              c.lightHeight,
+                              p.blurRadiusTexels,
+                              settings.blurChannelScale};
       timer.run("blur", [&] { blur->record(list, inputs); });
-      diffuse = c.blurred.get();
     }
+    // The texture the final pass reads: the last the texture-space chain writes, this frame or a reused one.
+    rhi::TextureHandle diffuse = c.blurred ? c.blurred.get() : c.dilated ? c.dilated.get() : c.light.get();
 
-    FinalPass::Config config = FinalPass::configFor(c.material, output);
-    config.specular = config.specular && settings.specular;
-    config.normalMap = config.normalMap && settings.normalMap;
+    FinalPass::Config config;
+    config.output = p.final.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
+    config.specular = p.final.specular;
+    config.normalMap = p.final.normalMap;
+    config.directLighting = p.final.directLighting;
+    config.lighting.shadows = p.final.shadows;
+    config.lighting.forwardScatter = p.final.forwardScatter;
+    config.lighting.pcfTaps = p.final.pcfTaps;
     DERMIS_ASSIGN_OR_RETURN(const FinalPass* final, r.finalPass(config));
     FinalPass::Inputs inputs;
     inputs.mesh = &c.geometry.mesh();
@@ -236,7 +242,9 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     inputs.viewProjection = camera.projection * camera.view;
     inputs.cameraPosition = camera.position;
     inputs.lights = lights;
-    inputs.blurredLight = diffuse;
+    if (!config.directLighting) inputs.blurredLight = diffuse;
+    inputs.shadow = shadow;
+    inputs.scatterStrength = settings.forwardScatter;
     inputs.colorTarget = target.color;
     inputs.depthTarget = target.depth;
     inputs.width = target.width;
@@ -245,8 +253,19 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     inputs.clearColorValue = target.clearColor;
     timer.run("final", [&] { final->record(list, inputs); });
     firstCharacter = false;
+
+    if (!p.reusesLightTexture) {
+      c.frameHadShadow = p.runs(PlannedPass::Shadow);
+      c.frameHadDilation = p.runs(PlannedPass::Dilation);
+      c.frameHadBlur = p.runs(PlannedPass::Blur);
+      if (p.final.directLighting)
+        c.lit.reset();
+      else
+        c.lit = planned.inputs;
+    }
   }
-  return list.status();
+  DERMIS_TRY(list.status());
+  return okStatus();
 }
 
 }  // namespace dermis

@@ -1,5 +1,5 @@
-// CPU mirrors of the std140/std430 blocks in shaders/include/dermis/*.glsl. Layouts are asserted, so a change on
-// one side without the other fails to compile.
+// CPU mirrors of the std140/std430 blocks in shaders/include/dermis/*.glsl. Layouts are asserted, so a change
+// on one side without the other fails to compile.
 #pragma once
 
 #include <cstdint>
@@ -51,7 +51,8 @@ struct TextureLightUniforms {
   glm::mat4 shadowViewProjection;  // world to the key light's clip space
   glm::vec4 cameraPosition;        // xyz world position (forward scatter)
   glm::vec4 scatter;               // x strength, y Fresnel reflectance at normal incidence
-  glm::vec4 shadow;  // x world texel size per clip w, y normal offset (texels), z depth bias, w face shadow factor
+  glm::vec4
+      shadow;  // x world texel size per clip w, y normal offset (texels), z depth bias, w face shadow factor
   glm::vec4 shadowFilter;  // x PCF disc radius in shadow-map uv
   glm::vec4 blurSize;      // x scale of the blur-size map
   glm::ivec4 options;      // x key light index
@@ -77,9 +78,19 @@ struct FinalUniforms {
 };
 static_assert(sizeof(FinalUniforms) == 352);
 
+// FinalDirectParams in shaders/final.frag (the direct-lighting variant).
+struct FinalDirectUniforms {
+  glm::mat4 shadowViewProjection;  // world to the key light's clip space
+  glm::vec4 shadow;                // as TextureLightUniforms::shadow
+  glm::vec4 shadowFilter;          // x PCF disc radius in shadow-map uv
+  glm::vec4 scatter;               // x strength, y Fresnel reflectance at normal incidence
+};
+static_assert(sizeof(FinalDirectUniforms) == 112);
+
 // DilationParams in shaders/dilate_*.comp.
 struct DilationUniforms {
-  glm::uvec4 sizeAndStep;  // x, y: texture size; z: the round's step (dilate_jump), the fill radius (dilate_resolve)
+  glm::uvec4
+      sizeAndStep;  // x, y: texture size; z: the round's step (dilate_jump), the fill radius (dilate_resolve)
 };
 static_assert(sizeof(DilationUniforms) == 16);
 

@@ -35,8 +35,7 @@ Result<const BlurPass*> Renderer::Impl::blurPass(BlurPass::Variant variant, uint
 }
 
 Result<const FinalPass*> Renderer::Impl::finalPass(const FinalPass::Config& config) {
-  const uint32_t key = uint32_t(config.output) | uint32_t(config.specular) << 2 |
-                       uint32_t(config.normalMap) << 3 | uint32_t(config.cullBackFaces) << 4;
+  const uint32_t key = FinalPass::key(config);
   if (auto it = finalPasses.find(key); it != finalPasses.end()) return &it->second;
   DERMIS_ASSIGN_OR_RETURN(FinalPass pass, FinalPass::create(*device, shaders, config));
   return &finalPasses.emplace(key, std::move(pass)).first->second;
@@ -66,6 +65,12 @@ Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
       return rendererError(MessageId::RendererSettings,
                            "character '" + desc.name + "': light texture extent " + std::to_string(extent) +
                                " is outside 1.." + std::to_string(maxSize));
+  if (desc.minLightTextureExtent > std::max(desc.lightTextureWidth, desc.lightTextureHeight) ||
+      !(desc.lightTexelsPerPixel > 0.0f && std::isfinite(desc.lightTexelsPerPixel)))
+    return rendererError(MessageId::RendererSettings,
+                         "character '" + desc.name +
+                             "': minLightTextureExtent must not exceed the light texture's extent, and "
+                             "lightTexelsPerPixel must be > 0");
   DERMIS_TRY(validate(desc.material, device.info()));
   Character character;
   character.name = desc.name;
@@ -84,8 +89,10 @@ Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
       rhi::TextureUsage::Sampled | rhi::TextureUsage::RenderTarget | rhi::TextureUsage::CopySrc,
       desc.name + ".light"};
   DERMIS_ASSIGN_OR_RETURN(character.light, rhi::own(device, device.createTexture(light)));
-  character.lightWidth = desc.lightTextureWidth;
-  character.lightHeight = desc.lightTextureHeight;
+  character.lightWidth = character.maxLightWidth = desc.lightTextureWidth;
+  character.lightHeight = character.maxLightHeight = desc.lightTextureHeight;
+  character.minLightExtent = desc.minLightTextureExtent;
+  character.lightTexelsPerPixel = desc.lightTexelsPerPixel;
   const CharacterId id{impl_->nextId++};
   impl_->characters.emplace(id.value, std::move(character));
   return id;
@@ -105,6 +112,7 @@ Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
         return rendererError(MessageId::RendererSettings,
                              "character '" + character->name + "': transform is not finite");
   character->modelToWorld = modelToWorld;
+  ++character->transformVersion;
   return okStatus();
 }
 
@@ -123,11 +131,16 @@ Status Renderer::setJointMatrices(CharacterId id, std::span<const glm::mat4> joi
               MessageId::RendererSettings,
               "character '" + character->name + "': joint matrix " + std::to_string(j) + " is not finite");
   character->jointMatrices.assign(jointMatrices.begin(), jointMatrices.end());
+  ++character->poseVersion;
   return okStatus();
 }
 
 Result<rhi::TextureHandle> Renderer::lightTexture(CharacterId id) const {
   DERMIS_ASSIGN_OR_RETURN(const Character* character, impl_->find(id));
+  if (!character->light)
+    return rendererError(
+        MessageId::RendererResource,
+        "character '" + character->name + "' has no light texture: the last frame lit it directly (no blur)");
   return character->light.get();
 }
 
@@ -139,6 +152,7 @@ Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView 
   };
   switch (view) {
     case DebugView::LightTexture:
+      if (!c->light) return missing("light texture (lit directly in the final pass: no blur)");
       return DebugTexture{c->light.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
     case DebugView::DilatedLight:
       if (!c->frameHadDilation) return missing("dilated light texture (dilation off)");
@@ -148,7 +162,8 @@ Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView 
       return DebugTexture{c->blurred.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
     case DebugView::ShadowMap:
       if (!c->frameHadShadow) return missing("shadow map (shadows off, or no light casts shadows)");
-      return DebugTexture{c->shadowMap.get(), ShadowPass::kDepthFormat, c->shadowMapSize, c->shadowMapSize};
+      return DebugTexture{impl_->shadowMap.get(), ShadowPass::kDepthFormat, impl_->shadowMapSize,
+                          impl_->shadowMapSize};
     case DebugView::BlurSizeMap:
       return DebugTexture{c->material.blurSize.get(), GpuMaterial::kBlurSizeFormat, c->material.blurSizeWidth,
                           c->material.blurSizeHeight};

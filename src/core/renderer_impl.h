@@ -4,11 +4,15 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/character.h"
 #include "core/shader_cache.h"
+#include "core/shadow_fit.h"
+#include "dermis/frame_plan.h"
 #include "dermis/renderer.h"
 #include "passes/blur_pass.h"
 #include "passes/dilation_pass.h"
@@ -29,6 +33,17 @@ struct TimingFrame {
   bool recorded = false;
 };
 
+// A frame plan with what the executor needs besides it, per character in the plan's order.
+struct PlannedCharacter {
+  uint32_t id = 0;
+  std::optional<BoundingSphere> bounds;  // world space, current pose; set when the shadow pass runs
+  LightTextureInputs inputs;             // what the light texture holds once this frame is recorded
+};
+struct PlannedFrame {
+  FramePlan plan;
+  std::vector<PlannedCharacter> characters;
+};
+
 struct Renderer::Impl {
   rhi::Device* device = nullptr;
   RendererDesc desc;
@@ -43,6 +58,10 @@ struct Renderer::Impl {
   std::map<uint32_t, FinalPass> finalPasses;  // key: finalKey()
   std::map<uint32_t, Character> characters;
   uint32_t nextId = 1;
+  // The key light's shadow map, shared by every character: each renders its shadow into it and reads it
+  // before the next does. Exists while the plan has a shadow-casting light.
+  rhi::OwnedTexture shadowMap;
+  uint32_t shadowMapSize = 0;
 
   std::array<TimingFrame, 2> timing;  // alternate, so one frame's queries can be read while the next records
   uint32_t timingSlot = 0;
@@ -54,6 +73,10 @@ struct Renderer::Impl {
   Result<const Character*> find(CharacterId id) const;
   Result<const BlurPass*> blurPass(BlurPass::Variant variant, uint32_t taps);
   Result<const FinalPass*> finalPass(const FinalPass::Config& config);
+
+  // The plan for a frame (frame_plan.cpp): validates the arguments, decides per character what runs.
+  Result<PlannedFrame> planFrame(const Camera& camera, std::span<const Light> lights,
+                                 const RenderSettings& settings, const FrameTarget& target) const;
 };
 
 Error rendererError(MessageId id, std::string message);

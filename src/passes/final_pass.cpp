@@ -15,6 +15,18 @@ constexpr uint32_t kLightBinding = 1;
 constexpr uint32_t kBaseColorBinding = 2;
 constexpr uint32_t kSpecularBinding = 3;
 constexpr uint32_t kNormalBinding = 4;
+constexpr uint32_t kDirectParamsBinding = 5;
+constexpr uint32_t kShadowMapBinding = 6;
+
+// The texture-lighting features the direct variant compiles in: shadows and forward scatter only.
+TextureLightPass::Features directFeatures(const FinalPass::Config& config) {
+  TextureLightPass::Features features;
+  if (!config.directLighting) return features;
+  features.shadows = config.lighting.shadows;
+  features.forwardScatter = config.lighting.forwardScatter;
+  features.pcfTaps = features.shadows ? config.lighting.pcfTaps : 1;
+  return features;
+}
 
 int keyLightIndex(std::span<const Light> lights, size_t count) {
   for (size_t i = 0; i < count; ++i)
@@ -35,13 +47,28 @@ FinalPass::Config FinalPass::configFor(const GpuMaterial& material, Output outpu
   return config;
 }
 
-Result<FinalPass> FinalPass::create(rhi::Device& device, ShaderCache& shaders, const Config& config) {
+std::vector<std::string> FinalPass::defines(const Config& config) {
   std::vector<std::string> defines;
   if (config.specular) defines.push_back("DERMIS_SPECULAR 1");
   if (config.specular && config.normalMap) defines.push_back("DERMIS_NORMAL_MAP 1");
   if (config.output == Output::ToneMappedSrgb) defines.push_back("DERMIS_TONEMAP 1");
+  if (config.directLighting) {
+    defines.push_back("DERMIS_DIRECT_LIGHT 1");
+    for (std::string& define : TextureLightPass::defines(directFeatures(config)))
+      defines.push_back(std::move(define));
+  }
+  return defines;
+}
+
+uint32_t FinalPass::key(const Config& config) {
+  const uint32_t lighting = config.directLighting ? 1 + directFeatures(config).index() : 0;
+  return uint32_t(config.output) | uint32_t(config.specular) << 2 | uint32_t(config.normalMap) << 3 |
+         uint32_t(config.cullBackFaces) << 4 | lighting << 5;
+}
+
+Result<FinalPass> FinalPass::create(rhi::Device& device, ShaderCache& shaders, const Config& config) {
   DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle vertex, shaders.get("final.vert"));
-  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("final.frag", defines));
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("final.frag", defines(config)));
 
   rhi::GraphicsPipelineDesc desc;
   desc.vertexShader = vertex;
@@ -53,13 +80,21 @@ Result<FinalPass> FinalPass::create(rhi::Device& device, ShaderCache& shaders, c
   desc.colorFormats = {colorFormat(config.output)};
   desc.depthFormat = kDepthFormat;
   desc.bindings = {{kParamsBinding, rhi::BindingType::UniformBuffer, rhi::StageFlags::Graphics},
-                   {kLightBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment},
                    {kBaseColorBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment}};
+  if (config.directLighting) {
+    desc.bindings.push_back(
+        {kDirectParamsBinding, rhi::BindingType::UniformBuffer, rhi::StageFlags::Fragment});
+    if (directFeatures(config).shadows)
+      desc.bindings.push_back(
+          {kShadowMapBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
+  } else {
+    desc.bindings.push_back({kLightBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
+  }
   if (config.specular)
     desc.bindings.push_back({kSpecularBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
   if (config.specular && config.normalMap)
     desc.bindings.push_back({kNormalBinding, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment});
-  desc.debugName = "dermis.final";
+  desc.debugName = config.directLighting ? "dermis.final+direct" : "dermis.final";
 
   FinalPass pass;
   pass.config_ = config;
@@ -77,6 +112,10 @@ Result<FinalPass> FinalPass::create(rhi::Device& device, ShaderCache& shaders, c
   material.maxAnisotropy = config.maxAnisotropy;
   material.debugName = "dermis.final.material";
   DERMIS_ASSIGN_OR_RETURN(pass.materialSampler_, rhi::own(device, device.createSampler(material)));
+  if (directFeatures(config).shadows) {
+    DERMIS_ASSIGN_OR_RETURN(pass.shadowSampler_,
+                            rhi::own(device, device.createSampler(TextureLightPass::shadowSamplerDesc())));
+  }
   return pass;
 }
 
@@ -98,7 +137,9 @@ void FinalPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   rhi::ScopedDebugLabel label(list, "dermis.final");
   list.transition(inputs.mesh->vertices.get(), rhi::ResourceState::VertexBuffer);
   list.transition(inputs.mesh->indices.get(), rhi::ResourceState::IndexBuffer);
-  list.transition(inputs.blurredLight, rhi::ResourceState::ShaderRead);
+  const bool shadowed = directFeatures(config_).shadows;
+  if (!config_.directLighting) list.transition(inputs.blurredLight, rhi::ResourceState::ShaderRead);
+  if (shadowed) list.transition(inputs.shadow.map, rhi::ResourceState::ShaderRead);
   list.transition(material.baseColor.get(), rhi::ResourceState::ShaderRead);
   if (config_.specular) list.transition(material.specular.get(), rhi::ResourceState::ShaderRead);
   if (config_.specular && config_.normalMap)
@@ -123,7 +164,20 @@ void FinalPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   list.bindVertexBuffer(0, inputs.mesh->vertices.get());
   list.bindIndexBuffer(inputs.mesh->indices.get(), rhi::IndexType::UInt32);
   list.pushUniforms(kParamsBinding, uniforms);
-  list.bindTexture(kLightBinding, inputs.blurredLight, lightSampler_.get());
+  if (config_.directLighting) {
+    gpu::FinalDirectUniforms direct{};
+    if (shadowed) {
+      const TextureLightPass::ShadowUniforms shadow = TextureLightPass::shadowUniforms(inputs.shadow);
+      direct.shadowViewProjection = shadow.viewProjection;
+      direct.shadow = shadow.shadow;
+      direct.shadowFilter = shadow.filter;
+      list.bindTexture(kShadowMapBinding, inputs.shadow.map, shadowSampler_.get());
+    }
+    direct.scatter = glm::vec4(inputs.scatterStrength, inputs.scatterF0, 0.0f, 0.0f);
+    list.pushUniforms(kDirectParamsBinding, direct);
+  } else {
+    list.bindTexture(kLightBinding, inputs.blurredLight, lightSampler_.get());
+  }
   list.bindTexture(kBaseColorBinding, material.baseColor.get(), materialSampler_.get());
   if (config_.specular) list.bindTexture(kSpecularBinding, material.specular.get(), materialSampler_.get());
   if (config_.specular && config_.normalMap)

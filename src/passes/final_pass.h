@@ -13,6 +13,8 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -20,6 +22,7 @@
 #include "core/gpu_mesh.h"
 #include "core/shader_cache.h"
 #include "dermis/lights.h"
+#include "passes/texture_light_pass.h"
 
 namespace dermis {
 
@@ -45,7 +48,16 @@ class FinalPass {
     bool normalMap = true;
     bool cullBackFaces = true;   // closed skin meshes; off for open or double-sided ones
     float maxAnisotropy = 4.0f;  // of the material maps' trilinear sampler
+    // No light texture: the irradiance is computed per pixel as texture-space lighting computes it per texel
+    // (skin_irradiance.glsl), for frames without subsurface blur. `lighting` says which of its features are
+    // compiled in (blurSizeMap is ignored: nothing blurs).
+    bool directLighting = false;
+    TextureLightPass::Features lighting;
   };
+  // The fragment shader's defines for `config`.
+  static std::vector<std::string> defines(const Config& config);
+  // A key unique per distinct pipeline, for caching passes by config.
+  static uint32_t key(const Config& config);
   // The cheapest config that renders `material` fully: no normal mapping without a normal map, no specular
   // when its intensity is 0.
   static Config configFor(const GpuMaterial& material, Output output);
@@ -61,7 +73,13 @@ class FinalPass {
     // At most kMaxLights (checked by the caller), those texture lighting used; the first that casts shadows
     // is the key light.
     std::span<const Light> lights;
-    rhi::TextureHandle blurredLight;  // kLightFormat, irradiance in rgb; any state, left in ShaderRead
+    rhi::TextureHandle blurredLight;  // kLightFormat, irradiance in rgb; any state, left in ShaderRead; null
+                                      // with Config::directLighting
+    // Config::directLighting only: the key light's shadow (map in any state, left in ShaderRead) and forward
+    // scatter, as TextureLightPass::Inputs takes them.
+    TextureLightPass::Shadow shadow;
+    float scatterStrength = 0.0f;
+    float scatterF0 = 0.028f;
     rhi::TextureHandle colorTarget;   // colorFormat(config.output), RenderTarget usage; left in ShaderRead
     rhi::TextureHandle depthTarget;   // kDepthFormat, DepthTarget usage; left in DepthWrite
     uint32_t width = 0, height = 0;   // of both targets
@@ -82,6 +100,7 @@ class FinalPass {
   rhi::OwnedPipeline pipeline_;
   rhi::OwnedSampler lightSampler_;
   rhi::OwnedSampler materialSampler_;
+  rhi::OwnedSampler shadowSampler_;  // directLighting with shadows
 };
 
 }  // namespace dermis

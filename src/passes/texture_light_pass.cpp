@@ -37,7 +37,9 @@ float clampOrLow(float x, float lo, float hi) {
   return x >= lo ? std::min(x, hi) : lo;
 }
 
-std::string variantName(TextureLightPass::Features features) {
+}  // namespace
+
+std::string TextureLightPass::variantName(Features features) {
   std::string name = "dermis.texture_light";
   if (features.shadows) name += "+shadows";
   if (features.forwardScatter) name += "+scatter";
@@ -47,7 +49,9 @@ std::string variantName(TextureLightPass::Features features) {
   return name;
 }
 
-}  // namespace
+uint32_t TextureLightPass::supportedPcfTaps(uint32_t taps) {
+  return supportedTaps(taps);
+}
 
 uint32_t TextureLightPass::Features::index() const {
   const uint32_t bits = uint32_t(shadows) | uint32_t(forwardScatter) << 1 | uint32_t(blurSizeMap) << 2;
@@ -58,14 +62,7 @@ Result<TextureLightPass> TextureLightPass::create(rhi::Device& device, ShaderCac
   TextureLightPass pass;
   DERMIS_TRY(pass.prepare(device, shaders, Features{}));
   // Outside the map (which the fit makes hold the whole character) reads as depth 1, lit.
-  rhi::SamplerDesc shadow;
-  shadow.mipFilter = rhi::Filter::Nearest;
-  shadow.addressU = shadow.addressV = rhi::AddressMode::ClampToBorder;
-  shadow.border = rhi::BorderColor::OpaqueWhite;
-  shadow.compareEnable = true;
-  shadow.compare = rhi::CompareOp::LessEqual;  // 1 where the reference is not beyond the stored depth
-  shadow.debugName = "dermis.texture_light.shadow";
-  DERMIS_ASSIGN_OR_RETURN(pass.shadowSampler_, rhi::own(device, device.createSampler(shadow)));
+  DERMIS_ASSIGN_OR_RETURN(pass.shadowSampler_, rhi::own(device, device.createSampler(shadowSamplerDesc())));
   rhi::SamplerDesc blurSize;
   blurSize.debugName = "dermis.texture_light.blur_size_linear";
   DERMIS_ASSIGN_OR_RETURN(pass.blurSizeLinear_, rhi::own(device, device.createSampler(blurSize)));
@@ -85,9 +82,7 @@ TextureLightPass::Features TextureLightPass::featuresOf(const Inputs& inputs) {
   return features;
 }
 
-Status TextureLightPass::prepare(rhi::Device& device, ShaderCache& shaders, Features features) {
-  rhi::OwnedPipeline& slot = pipelines_[features.index()];
-  if (slot) return okStatus();
+std::vector<std::string> TextureLightPass::defines(Features features) {
   std::vector<std::string> defines;
   if (features.shadows) {
     defines.push_back("DERMIS_SHADOWS 1");
@@ -95,8 +90,39 @@ Status TextureLightPass::prepare(rhi::Device& device, ShaderCache& shaders, Feat
   }
   if (features.forwardScatter) defines.push_back("DERMIS_FORWARD_SCATTER 1");
   if (features.blurSizeMap) defines.push_back("DERMIS_BLUR_SIZE_MAP 1");
+  return defines;
+}
+
+TextureLightPass::ShadowUniforms TextureLightPass::shadowUniforms(const Shadow& shadow) {
+  const float size = float(std::max(shadow.size, 1u));
+  ShadowUniforms out;
+  out.viewProjection = shadow.projection.viewProjection();
+  // One texel spans 2 / size in NDC x; NDC x = P[0][0] x_view / w for both the orthographic (w = 1) and the
+  // perspective fit, so its world size at a point is 2 w / (size P[0][0]).
+  const float texelPerW = 2.0f / (size * shadow.projection.projection[0][0]);
+  out.shadow =
+      glm::vec4(texelPerW, clampOrLow(shadow.normalOffsetTexels, 0.0f, 1e6f),
+                clampOrLow(shadow.depthBias, 0.0f, 1.0f), clampOrLow(shadow.faceShadowFactor, 0.0f, 1.0f));
+  out.filter = glm::vec4(clampOrLow(shadow.pcfRadiusTexels, 0.0f, 1e6f) / size, 0.0f, 0.0f, 0.0f);
+  return out;
+}
+
+rhi::SamplerDesc TextureLightPass::shadowSamplerDesc() {
+  rhi::SamplerDesc shadow;
+  shadow.mipFilter = rhi::Filter::Nearest;
+  shadow.addressU = shadow.addressV = rhi::AddressMode::ClampToBorder;
+  shadow.border = rhi::BorderColor::OpaqueWhite;
+  shadow.compareEnable = true;
+  shadow.compare = rhi::CompareOp::LessEqual;  // 1 where the reference is not beyond the stored depth
+  shadow.debugName = "dermis.shadow_compare";
+  return shadow;
+}
+
+Status TextureLightPass::prepare(rhi::Device& device, ShaderCache& shaders, Features features) {
+  rhi::OwnedPipeline& slot = pipelines_[features.index()];
+  if (slot) return okStatus();
   DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle vertex, shaders.get("texture_light.vert"));
-  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("texture_light.frag", defines));
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderHandle fragment, shaders.get("texture_light.frag", defines(features)));
   rhi::GraphicsPipelineDesc desc;
   desc.vertexShader = vertex;
   desc.fragmentShader = fragment;
@@ -128,17 +154,10 @@ void TextureLightPass::record(rhi::CommandList& list, const Inputs& inputs) cons
   uniforms.blurSize = glm::vec4(inputs.blurSizeScale, 0.0f, 0.0f, 0.0f);
   uniforms.options = glm::ivec4(keyLightIndex(inputs.lights, lightCount), 0, 0, 0);
   if (features.shadows) {
-    const Shadow& shadow = inputs.shadow;
-    const float size = float(std::max(shadow.size, 1u));
-    uniforms.shadowViewProjection = shadow.projection.viewProjection();
-    // One texel spans 2 / size in NDC x; NDC x = P[0][0] x_view / w for both the orthographic (w = 1) and the
-    // perspective fit, so its world size at a point is 2 w / (size P[0][0]).
-    const float texelPerW = 2.0f / (size * shadow.projection.projection[0][0]);
-    uniforms.shadow =
-        glm::vec4(texelPerW, clampOrLow(shadow.normalOffsetTexels, 0.0f, 1e6f),
-                  clampOrLow(shadow.depthBias, 0.0f, 1.0f), clampOrLow(shadow.faceShadowFactor, 0.0f, 1.0f));
-    uniforms.shadowFilter =
-        glm::vec4(clampOrLow(shadow.pcfRadiusTexels, 0.0f, 1e6f) / size, 0.0f, 0.0f, 0.0f);
+    const ShadowUniforms shadow = shadowUniforms(inputs.shadow);
+    uniforms.shadowViewProjection = shadow.viewProjection;
+    uniforms.shadow = shadow.shadow;
+    uniforms.shadowFilter = shadow.filter;
   }
 
   rhi::ScopedDebugLabel label(list, variantName(features));

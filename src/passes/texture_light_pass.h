@@ -23,6 +23,8 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -93,6 +95,22 @@ class TextureLightPass {
 
   // The features `inputs` ask for.
   static Features featuresOf(const Inputs& inputs);
+  // "dermis.texture_light+shadows+pcf8": the variant's pipeline and debug-label name.
+  static std::string variantName(Features features);
+  // The PCF tap count a variant compiles in for `taps`: the smallest of kPcfTapCounts >= taps.
+  static uint32_t supportedPcfTaps(uint32_t taps);
+  // The fragment shader's defines for `features` (also those of the final pass's direct-lighting variant).
+  static std::vector<std::string> defines(Features features);
+  // Uniform values of a shadow test: world to the light's clip space, the packed `shadow` vector (texel size
+  // per clip w, normal offset, depth bias, face shadow factor) and the PCF radius in uv (x of `filter`).
+  struct ShadowUniforms {
+    glm::mat4 viewProjection{1.0f};
+    glm::vec4 shadow{0.0f};
+    glm::vec4 filter{0.0f};
+  };
+  static ShadowUniforms shadowUniforms(const Shadow& shadow);
+  // The compare sampler every shadow lookup uses: border depth 1 (lit) outside the map.
+  static rhi::SamplerDesc shadowSamplerDesc();
 
   // Compiles and keeps the variant for `features` (a no-op once it exists); a pcfTaps not in kPcfTapCounts is
   // rounded up as featuresOf does. `shaders` must be a cache on the pass's device.
