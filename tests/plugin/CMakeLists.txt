@@ -77,3 +77,8 @@ target_include_directories(dermis_final_pass_mock_tests PRIVATE "${PROJECT_SOURC
 dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
   SOURCES renderer_frame_mock_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_mock)
+
+# The frame plan: what each scene leaves out, reuse across frames, shared and coverage-sized resources (no GPU).
+dermis_add_test(dermis_frame_plan_mock_tests LABEL unit
+  SOURCES frame_plan_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)

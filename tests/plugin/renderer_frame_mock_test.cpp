@@ -83,9 +83,12 @@ TEST_F(FrameOnMock, SwitchedOffFeaturesAreNotRecordedAndTheShadowMapIsFreed) {
   settings.shadows = false;
   settings.dilation = false;
   settings.blur = false;
-  const std::vector<std::string> expected{"dermis.texture_light", "dermis.final"};
+  // No blur: the final pass lights directly, and the light texture and its copies go with the shadow map.
+  const std::vector<std::string> expected{"dermis.final"};
   EXPECT_EQ(recordFrame(settings), expected);
-  EXPECT_EQ(withShadows - device->liveTextureBytes(), rhi::textureLevelBytes(rhi::Format::D32F, 1024, 1024));
+  EXPECT_EQ(withShadows - device->liveTextureBytes(),
+            rhi::textureLevelBytes(rhi::Format::D32F, 1024, 1024) +
+                3 * rhi::textureLevelBytes(rhi::Format::RGBA16F, 128, 128));
   EXPECT_FALSE(renderer->debugTexture(character, DebugView::ShadowMap).ok());
 }
 
