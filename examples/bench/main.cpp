@@ -13,6 +13,7 @@
 #include "dermis/integrations/egl_context.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#include "plan_scenarios.h"
 
 namespace {
 
@@ -23,6 +24,7 @@ struct Options {
   std::vector<uint32_t> sizes{512, 1024, 2048};
   std::vector<uint32_t> taps{8, 16, 32, 64};
   uint32_t image = 1024;
+  bool plan = false;  // the frame-plan scenarios (plan_scenarios.cpp) instead of the per-pass sweep
 };
 
 Result<Options> parse(int argc, char** argv) {
@@ -40,7 +42,9 @@ Result<Options> parse(int argc, char** argv) {
       return okStatus();
     };
     uint32_t value = 0;
-    if (arg == "--frames") {
+    if (arg == "--plan") {
+      o.plan = true;
+    } else if (arg == "--frames") {
       DERMIS_TRY(number(o.frames));
     } else if (arg == "--size") {
       DERMIS_TRY(number(value));
@@ -51,7 +55,7 @@ Result<Options> parse(int argc, char** argv) {
     } else {
       return makeError(
           ErrorCode::InvalidArgument, MessageId::RendererSettings,
-          "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N])");
+          "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--plan])");
     }
   }
   return o;
@@ -97,6 +101,7 @@ Status run(const Options& options) {
       rhi::own(device, device.createTexture(
                            {w, h, 1, rhi::Format::D32F, rhi::TextureUsage::DepthTarget, "bench.depth"})));
   const FrameTarget target{color.get(), rhi::Format::RGBA16F, depth.get(), w, h, true, glm::vec4(0, 0, 0, 1)};
+  if (options.plan) return bench::runPlanScenarios(device, target, options.frames);
   Camera camera;
   camera.position = {0.12f, 0.03f, 0.6f};
   camera.view = glm::lookAt(camera.position, glm::vec3(0.0f, -0.01f, 0.0f), glm::vec3(0, 1, 0));
@@ -117,6 +122,7 @@ Status run(const Options& options) {
       for (uint32_t taps : options.taps) {
         RenderSettings settings;
         settings.timestamps = true;
+        settings.reuseUnchangedLighting = false;  // time the whole chain every frame
         settings.blurTaps = taps;
         settings.blurImplementation = implementation;
         settings.blurRadiusTexels = 12.0f * float(size) / 1024.0f;

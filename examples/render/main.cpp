@@ -30,6 +30,8 @@ Status run(const render::Options& options) {
   const bool png = std::filesystem::path(options.out).extension() != ".exr";
   RenderSettings settings;
   settings.toneMap = png;
+  settings.shadows = options.shadows;
+  settings.blur = options.blur;
   const rhi::Format colorFormat = png ? rhi::Format::RGBA8_SRGB : rhi::Format::RGBA16F;
   DERMIS_ASSIGN_OR_RETURN(
       rhi::OwnedTexture color,
@@ -49,6 +51,10 @@ Status run(const render::Options& options) {
                      true,
                      glm::vec4(0.02f, 0.02f, 0.025f, 1.0f)};
   const Camera camera = render::frameCamera(scene, options.width, options.height);
+  if (options.explain) {
+    DERMIS_ASSIGN_OR_RETURN(FramePlan plan, renderer->plan(camera, scene.lights, settings, target));
+    std::fputs(describe(plan).c_str(), stdout);
+  }
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
   DERMIS_TRY(renderer->recordFrame(*list, camera, scene.lights, settings, target));
   DERMIS_TRY(device.submit(*list));

@@ -14,6 +14,7 @@ using cli::parseUnsigned;
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
+         "                     [--explain] [--no-shadows] [--no-blur]\n"
          "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
          "dermis-default.png\n"
@@ -27,7 +28,11 @@ const char* usage() {
          "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n"
          "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs "
          "GPU\n"
-         "                     time of skinning + refinement, instead of rendering\n";
+         "                     time of skinning + refinement, instead of rendering\n"
+         "  --explain          print the frame plan: passes (and why each left-out one is), resources with\n"
+         "                     sizes and memory, shader variants\n"
+         "  --no-shadows       no shadow map (RenderSettings::shadows off)\n"
+         "  --no-blur          no subsurface blur: the final pass lights directly, no light texture\n";
 }
 
 Result<Options> parseOptions(const std::vector<std::string>& args) {
@@ -48,6 +53,12 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
     } else if (arg == "--stats") {
       options.stats = true;
+    } else if (arg == "--explain") {
+      options.explain = true;
+    } else if (arg == "--no-shadows") {
+      options.shadows = false;
+    } else if (arg == "--no-blur") {
+      options.blur = false;
     } else if (arg == "--flip-uv") {
       options.flipUv = true;
     } else if (arg == "--size") {

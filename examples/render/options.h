@@ -21,6 +21,9 @@ struct Options {
   std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
   uint32_t lightTexture = 1024;  // light-texture texels per side
   bool stats = false;            // print mesh sizes per level and skin + refine timings instead of rendering
+  bool explain = false;          // print the frame plan (passes, resources, shader variants) before rendering
+  bool shadows = true;           // RenderSettings::shadows
+  bool blur = true;              // RenderSettings::blur (off: direct lighting in the final pass)
   bool help = false;
 };
 

@@ -44,6 +44,10 @@ struct RenderSettings {
   // and no light texture, dilation or blur exists. false keeps the texture-space path (to compare the two,
   // or to look at the light texture).
   bool directLightingWithoutBlur = true;
+  // Reuse a character's light texture (blurred) from the last recorded frame when nothing it depends on
+  // changed, recording only the final pass. Off: every frame re-renders it (benchmarks of the whole chain;
+  // hosts that record frames they do not submit).
+  bool reuseUnchangedLighting = true;
   // Final pass.
   bool specular = true;
   bool normalMap = true;

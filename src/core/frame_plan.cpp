@@ -240,7 +240,7 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
     if (scatter) inputs.cameraPosition = camera.position;
     inputs.width = p.lightWidth;
     inputs.height = p.lightHeight;
-    p.reusesLightTexture = !direct && c.lit && *c.lit == inputs;
+    p.reusesLightTexture = settings.reuseUnchangedLighting && !direct && c.lit && *c.lit == inputs;
 
     // Posing.
     const bool posed = c.geometry.isSkinned() && c.skinnedPoseVersion != c.poseVersion;

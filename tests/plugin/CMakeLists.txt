@@ -82,3 +82,8 @@ dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
 dermis_add_test(dermis_frame_plan_mock_tests LABEL unit
   SOURCES frame_plan_mock_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_mock)
+
+# The final pass's direct lighting (no blur, no light texture) against the texture-space path it replaces.
+dermis_add_test(dermis_direct_lighting_gl_tests LABEL gl
+  SOURCES direct_lighting_gl_test.cpp
+  LIBRARIES dermis::dermis dermis::egl dermis_test_support)

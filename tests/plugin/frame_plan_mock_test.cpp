@@ -274,7 +274,7 @@ TEST_F(PlanOnMock, NoSpecularAndNoNormalMapCompileTheirCodeOut) {
 }
 
 TEST_F(PlanOnMock, StaticSceneRecordsOnlyTheFinalPassOnItsSecondFrame) {
-  add(headDesc("head"));
+  const CharacterId id = add(headDesc("head"));
   ASSERT_EQ(record().passes, kFullFrame);
   const Recorded second = record();
   EXPECT_EQ(second.passes, (Passes{"dermis.final"}));
@@ -285,6 +285,12 @@ TEST_F(PlanOnMock, StaticSceneRecordsOnlyTheFinalPassOnItsSecondFrame) {
   EXPECT_TRUE(second.plan.characters[0].reusesLightTexture);
   // A light change invalidates it.
   lights[0].intensity *= 2.0f;
+  EXPECT_EQ(record().passes, kFullFrame);
+  // So does a transform, even to the same matrix (the host said it moved).
+  ASSERT_TRUE(renderer->setTransform(id, glm::mat4(1.0f)).ok());
+  EXPECT_EQ(record().passes, kFullFrame);
+  // And a host can switch reuse off.
+  settings.reuseUnchangedLighting = false;
   EXPECT_EQ(record().passes, kFullFrame);
 }
 

@@ -1,0 +1,149 @@
+// dermis-bench --plan: what the frame plan saves. The embedded default head (refined twice, bound to one
+// joint so it can be animated) static vs animated, shadows on and off, and one vs eight heads at mixed
+// distances with the light-texture size chosen from screen coverage. Per scenario: GPU time per frame (sum of
+// the passes' timestamps), CPU wall time per frame (record + submit + wait: on llvmpipe the meaningful
+// figure), the passes recorded per frame, and the memory of the plan's resources; ratios against the animated
+// single head with shadows.
+#include "plan_scenarios.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "dermis/default_scene.h"
+#include "dermis/renderer.h"
+#include "dermis/rhi/owned.h"
+
+namespace dermis::bench {
+namespace {
+
+struct Scenario {
+  const char* name;
+  uint32_t characters = 1;
+  bool animated = false;
+  bool shadows = true;
+  bool coverageSizing = false;  // light-texture size from screen coverage (min 64, max 1024)
+};
+
+struct Measured {
+  double gpuMs = 0.0, wallMs = 0.0;
+  double passesPerFrame = 0.0;
+  uint64_t planBytes = 0;
+};
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+glm::mat4 pose(uint32_t frame, uint32_t character) {
+  const float angle = 0.05f * std::sin(0.3f * float(frame) + float(character));
+  return glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const FrameTarget& target,
+                         uint32_t frames) {
+  DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
+  const Material material = makeDefaultHeadMaterial();
+  const ControlMesh cage = makeDefaultHeadCage();
+  std::vector<CharacterId> ids;
+  for (uint32_t i = 0; i < scenario.characters; ++i) {
+    CharacterDesc desc;
+    desc.name = "head" + std::to_string(i);
+    desc.cage = cage;
+    desc.cage.joints.assign(cage.positions.size(), glm::uvec4(0));
+    desc.cage.weights.assign(cage.positions.size(), glm::vec4(1, 0, 0, 0));
+    desc.jointCount = 1;
+    desc.subdivision.level = 2;
+    desc.material = material;
+    desc.lightTextureWidth = desc.lightTextureHeight = 1024;
+    if (scenario.coverageSizing) desc.minLightTextureExtent = 64;
+    // The first at 0.6 units, the others spread left and right, further and further away (up to ~8 units).
+    const float distance = 0.6f * std::pow(1.45f, float(i));
+    const float side = (i % 2 ? -1.0f : 1.0f) * 0.18f * distance * (i > 0);
+    desc.modelToWorld = glm::translate(glm::mat4(1.0f), glm::vec3(side, 0.0f, 0.6f - distance));
+    DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(desc));
+    const glm::mat4 rest = pose(0, i);
+    DERMIS_TRY(renderer->setJointMatrices(id, std::span(&rest, 1)));
+    ids.push_back(id);
+  }
+  Camera camera;
+  camera.position = {0.0f, 0.02f, 0.6f};
+  camera.view = glm::lookAt(camera.position, glm::vec3(0.0f, 0.0f, -1.0f), glm::vec3(0, 1, 0));
+  camera.projection = glm::perspectiveRH_ZO(glm::radians(30.0f), 1.0f, 0.05f, 50.0f);
+  std::vector<Light> lights = makeDefaultLights();
+  if (!scenario.shadows)
+    for (Light& light : lights) light.castsShadows = false;
+  RenderSettings settings;
+  settings.timestamps = true;
+
+  Measured out;
+  std::vector<double> gpu, wall, passes;
+  for (uint32_t f = 0; f < frames + 3; ++f) {
+    if (scenario.animated)
+      for (uint32_t i = 0; i < ids.size(); ++i) {
+        const glm::mat4 m = pose(f + 1, i);
+        DERMIS_TRY(renderer->setJointMatrices(ids[i], std::span(&m, 1)));
+      }
+    if (f == frames + 2) {
+      DERMIS_ASSIGN_OR_RETURN(FramePlan plan, renderer->plan(camera, lights, settings, target));
+      out.planBytes = plan.resourceBytes();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
+    DERMIS_TRY(renderer->recordFrame(*list, camera, lights, settings, target));
+    DERMIS_TRY(device.submit(*list));
+    DERMIS_TRY(device.waitIdle());
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer->lastTimings());
+    if (f < 3) continue;  // warm-up: pipelines, allocations, the first (full) frame of a static scene
+    double total = 0.0;
+    for (const PassTiming& t : timings) total += t.milliseconds;
+    gpu.push_back(total);
+    wall.push_back(ms);
+    passes.push_back(double(timings.size()));
+  }
+  out.gpuMs = median(gpu);
+  out.wallMs = median(wall);
+  out.passesPerFrame = median(passes);
+  return out;
+}
+
+}  // namespace
+
+Status runPlanScenarios(rhi::Device& device, const FrameTarget& target, uint32_t frames) {
+  const Scenario scenarios[] = {
+      {"head animated, shadows", 1, true, true, false},
+      {"head static, shadows", 1, false, true, false},
+      {"head animated, no shadows", 1, true, false, false},
+      {"head static, no shadows", 1, false, false, false},
+      {"8 heads animated, fixed 1024^2", 8, true, true, false},
+      {"8 heads animated, coverage-sized", 8, true, true, true},
+      {"8 heads static, coverage-sized", 8, false, true, true},
+  };
+  std::printf("%-34s %8s %10s %10s %8s %10s %10s %9s\n", "scenario", "passes", "gpu ms", "wall ms", "MiB",
+              "gpu ratio", "wall ratio", "mem ratio");
+  Measured base;
+  for (const Scenario& scenario : scenarios) {
+    DERMIS_ASSIGN_OR_RETURN(Measured m, measure(device, scenario, target, frames));
+    if (&scenario == &scenarios[0]) base = m;
+    auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
+    std::printf("%-34s %8.0f %10.3f %10.3f %8.2f %10.3f %10.3f %9.3f\n", scenario.name, m.passesPerFrame,
+                m.gpuMs, m.wallMs, double(m.planBytes) / (1024.0 * 1024.0), ratio(m.gpuMs, base.gpuMs),
+                ratio(m.wallMs, base.wallMs), ratio(double(m.planBytes), double(base.planBytes)));
+    std::fflush(stdout);
+  }
+  std::printf(
+      "(median of %u frames after 3 warm-up frames; passes = timed passes per frame; MiB = the frame "
+      "plan's resources; ratios against the first row)\n",
+      frames);
+  return okStatus();
+}
+
+}  // namespace dermis::bench
