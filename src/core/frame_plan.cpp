@@ -200,8 +200,9 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
     planned.id = id;
 
     // Light-texture size, from coverage when the host set a minimum.
+    // Bounds cost a CPU skinning of the cage: only for coverage sizing or a shadow pass that runs.
     std::optional<BoundingSphere> bounds;
-    if (key || (!direct && c.minLightExtent > 0)) {
+    if (!direct && c.minLightExtent > 0) {
       DERMIS_ASSIGN_OR_RETURN(bounds, characterBounds(c));
     }
     if (!direct) {
@@ -271,6 +272,9 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
     else {
       run(PlannedPass::Shadow, "shadow.vert");
       variants.insert("shadow.vert");
+      if (!bounds) {
+        DERMIS_ASSIGN_OR_RETURN(bounds, characterBounds(c));
+      }
       planned.bounds = bounds;
     }
     TextureLightPass::Features lighting;
