@@ -32,8 +32,9 @@ struct Scenario {
 
 struct Measured {
   double gpuMs = 0.0, wallMs = 0.0;
-  double passesPerFrame = 0.0;
-  uint64_t planBytes = 0;
+  uint32_t passes = 0;     // passes the last frame's plan runs, over all characters
+  uint64_t planBytes = 0;  // memory of the last frame's planned resources
+  std::string lightSizes;  // each character's light-texture side, e.g. "1024,512,256"
 };
 
 double median(std::vector<double> values) {
@@ -83,7 +84,7 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
   settings.timestamps = true;
 
   Measured out;
-  std::vector<double> gpu, wall, passes;
+  std::vector<double> gpu, wall;
   for (uint32_t f = 0; f < frames + 3; ++f) {
     if (scenario.animated)
       for (uint32_t i = 0; i < ids.size(); ++i) {
@@ -93,6 +94,11 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
     if (f == frames + 2) {
       DERMIS_ASSIGN_OR_RETURN(FramePlan plan, renderer->plan(camera, lights, settings, target));
       out.planBytes = plan.resourceBytes();
+      for (const CharacterPlan& c : plan.characters) {
+        for (const PassPlan& pass : c.passes) out.passes += pass.runs;
+        if (!out.lightSizes.empty()) out.lightSizes += ',';
+        out.lightSizes += std::to_string(c.lightWidth);
+      }
     }
     const auto start = std::chrono::steady_clock::now();
     DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
@@ -107,11 +113,9 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
     for (const PassTiming& t : timings) total += t.milliseconds;
     gpu.push_back(total);
     wall.push_back(ms);
-    passes.push_back(double(timings.size()));
   }
   out.gpuMs = median(gpu);
   out.wallMs = median(wall);
-  out.passesPerFrame = median(passes);
   return out;
 }
 
@@ -127,21 +131,23 @@ Status runPlanScenarios(rhi::Device& device, const FrameTarget& target, uint32_t
       {"8 heads animated, coverage-sized", 8, true, true, true},
       {"8 heads static, coverage-sized", 8, false, true, true},
   };
-  std::printf("%-34s %8s %10s %10s %8s %10s %10s %9s\n", "scenario", "passes", "gpu ms", "wall ms", "MiB",
-              "gpu ratio", "wall ratio", "mem ratio");
+  std::printf("%-34s %7s %11s %11s %8s %9s %10s %9s  %s\n", "scenario", "passes", "gpu ms", "wall ms", "MiB",
+              "gpu ratio", "wall ratio", "mem ratio", "light-texture sides");
   Measured base;
   for (const Scenario& scenario : scenarios) {
     DERMIS_ASSIGN_OR_RETURN(Measured m, measure(device, scenario, target, frames));
     if (&scenario == &scenarios[0]) base = m;
     auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
-    std::printf("%-34s %8.0f %10.3f %10.3f %8.2f %10.3f %10.3f %9.3f\n", scenario.name, m.passesPerFrame,
-                m.gpuMs, m.wallMs, double(m.planBytes) / (1024.0 * 1024.0), ratio(m.gpuMs, base.gpuMs),
-                ratio(m.wallMs, base.wallMs), ratio(double(m.planBytes), double(base.planBytes)));
+    std::printf("%-34s %7u %11.3f %11.3f %8.2f %9.3f %10.3f %9.3f  %s\n", scenario.name, m.passes, m.gpuMs,
+                m.wallMs, double(m.planBytes) / (1024.0 * 1024.0), ratio(m.gpuMs, base.gpuMs),
+                ratio(m.wallMs, base.wallMs), ratio(double(m.planBytes), double(base.planBytes)),
+                m.lightSizes.c_str());
     std::fflush(stdout);
   }
   std::printf(
-      "(median of %u frames after 3 warm-up frames; passes = timed passes per frame; MiB = the frame "
-      "plan's resources; ratios against the first row)\n",
+      "(median of %u frames after 3 warm-up frames; passes: recorded per frame over all characters, "
+      "refinement counted apart from skinning; MiB: the frame plan's resources; ratios against the first "
+      "row; gpu ms from timestamps, wall ms = record + submit + wait)\n",
       frames);
   return okStatus();
 }

@@ -69,7 +69,9 @@ class Renderer {
   // to alpha 0. A skinned character needs setJointMatrices() first.
   Status recordTextureLighting(rhi::CommandList& list, CharacterId id, std::span<const Light> lights);
 
-  // The character's light texture: RGBA16F, irradiance in rgb, coverage in alpha.
+  // The character's light texture: RGBA16F, irradiance in rgb, coverage in alpha. RendererResource error
+  // after a frame that lit the character directly (no blur), which frees it; recordTextureLighting brings it
+  // back.
   Result<rhi::TextureHandle> lightTexture(CharacterId id) const;
 
   // The plan recordFrame would execute for these arguments now: per character the passes it records (and

@@ -273,6 +273,24 @@ TEST_F(PlanOnMock, NoSpecularAndNoNormalMapCompileTheirCodeOut) {
   EXPECT_EQ(finalBinds, 2u);
 }
 
+TEST_F(PlanOnMock, ShaderVariantsAreBuiltOnFirstUseAndCached) {
+  add(headDesc("head"));
+  settings.reuseUnchangedLighting = false;
+  record();
+  auto compiled = [&] {
+    return device->count<CreateShaderCall>() + device->count<CreateGraphicsPipelineCall>() +
+           device->count<CreateComputePipelineCall>();
+  };
+  record();
+  EXPECT_EQ(compiled(), 0u) << "the same frame again compiles nothing";
+  settings.shadows = false;
+  record();
+  EXPECT_GT(compiled(), 0u) << "the shadowless variants are new";
+  settings.shadows = true;
+  record();
+  EXPECT_EQ(compiled(), 0u) << "switching back reuses the cached variants";
+}
+
 TEST_F(PlanOnMock, StaticSceneRecordsOnlyTheFinalPassOnItsSecondFrame) {
   const CharacterId id = add(headDesc("head"));
   ASSERT_EQ(record().passes, kFullFrame);
