@@ -4,6 +4,8 @@
 // longer uses them.
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/renderer_impl.h"
 
@@ -152,19 +154,25 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
   for (const Light& light : lights)
     if (!key && light.castsShadows && plan.shadowMapSize) key = &light;
 
+  // What this frame's textures and vertex buffers will hold once the list runs. Committed only after the
+  // whole frame recorded without error: a host drops a failed list, and nothing may then claim its results.
+  std::vector<std::pair<Character*, const LightTextureInputs*>> lit;
+  std::vector<Character*> skinned;
   bool firstCharacter = true;
   for (size_t index = 0; index < plan.characters.size(); ++index) {
     const CharacterPlan& p = plan.characters[index];
     const PlannedCharacter& planned = frame.characters[index];
     Character& c = r.characters.at(planned.id);
     rhi::ScopedDebugLabel label(list, "dermis.character." + c.name);
+    if (!p.reusesLightTexture) c.lit.reset();  // about to be overwritten
     DERMIS_TRY(fitTextures(device, c, p));
 
     if (p.runs(PlannedPass::Skinning)) {
       Status posed = okStatus();
       timer.run("skinning", [&] { posed = c.geometry.record(list, r.skinning, r.refine, c.jointMatrices); });
+      c.skinnedPoseVersion = 0;  // the vertex buffer holds no known pose until the list runs
       DERMIS_TRY(posed);
-      c.skinnedPoseVersion = c.poseVersion;
+      skinned.push_back(&c);
     }
 
     TextureLightPass::Shadow shadow;
@@ -258,13 +266,12 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
       c.frameHadShadow = p.runs(PlannedPass::Shadow);
       c.frameHadDilation = p.runs(PlannedPass::Dilation);
       c.frameHadBlur = p.runs(PlannedPass::Blur);
-      if (p.final.directLighting)
-        c.lit.reset();
-      else
-        c.lit = planned.inputs;
+      if (!p.final.directLighting) lit.emplace_back(&c, &planned.inputs);
     }
   }
   DERMIS_TRY(list.status());
+  for (auto& [character, inputs] : lit) character->lit = *inputs;
+  for (Character* character : skinned) character->skinnedPoseVersion = character->poseVersion;
   return okStatus();
 }
 

@@ -312,6 +312,24 @@ TEST_F(PlanOnMock, StaticSceneRecordsOnlyTheFinalPassOnItsSecondFrame) {
   EXPECT_EQ(record().passes, kFullFrame);
 }
 
+TEST_F(PlanOnMock, AFailedFrameLeavesNothingMarkedReusable) {
+  add(headDesc("a"));
+  add(headDesc("b"));
+  ASSERT_EQ(record().passes.size(), 2 * kFullFrame.size());
+  // A blur tap count no variant supports fails at a's blur, after its light texture was recorded over; the
+  // host drops that list.
+  RenderSettings bad = settings;
+  bad.blurTaps = 7;
+  bad.forwardScatter = 0.1f;  // so both characters must re-light
+  auto list = device->createCommandList();
+  ASSERT_TRUE(list.ok());
+  EXPECT_FALSE(renderer->recordFrame(*list.value(), camera, lights, bad, target()).ok());
+  // a is lit again; b, which the failed frame never reached, still reuses its texture.
+  Passes expected = kFullFrame;
+  expected.push_back("dermis.final");
+  EXPECT_EQ(record().passes, expected);
+}
+
 TEST_F(PlanOnMock, CameraMoveInvalidatesTheLightTextureOnlyWithForwardScatter) {
   add(headDesc("head"));
   ASSERT_EQ(record().passes, kFullFrame);
