@@ -6,6 +6,8 @@ add_library(dermis STATIC
   core/default_scene.cpp
   core/diffusion_profile.cpp
   core/frame.cpp
+  core/frame_plan.cpp
+  core/frame_plan_format.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp
   core/mesh.cpp
