@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct Scenario {
 
 struct Measured {
   double gpuMs = 0.0, wallMs = 0.0;
+  // Process CPU time (every thread): on llvmpipe the work the frame costs, robust to other load on the
+  // machine.
+  double cpuMs = 0.0;
   uint32_t passes = 0;     // passes the last frame's plan runs, over all characters
   uint64_t planBytes = 0;  // memory of the last frame's planned resources
   std::string lightSizes;  // each character's light-texture side, e.g. "1024,512,256"
@@ -84,7 +88,7 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
   settings.timestamps = true;
 
   Measured out;
-  std::vector<double> gpu, wall;
+  std::vector<double> gpu, wall, cpu;
   for (uint32_t f = 0; f < frames + 3; ++f) {
     if (scenario.animated)
       for (uint32_t i = 0; i < ids.size(); ++i) {
@@ -101,21 +105,25 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
       }
     }
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
     DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
     DERMIS_TRY(renderer->recordFrame(*list, camera, lights, settings, target));
     DERMIS_TRY(device.submit(*list));
     DERMIS_TRY(device.waitIdle());
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double cpuMs = 1000.0 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer->lastTimings());
     if (f < 3) continue;  // warm-up: pipelines, allocations, the first (full) frame of a static scene
     double total = 0.0;
     for (const PassTiming& t : timings) total += t.milliseconds;
     gpu.push_back(total);
     wall.push_back(ms);
+    cpu.push_back(cpuMs);
   }
   out.gpuMs = median(gpu);
   out.wallMs = median(wall);
+  out.cpuMs = median(cpu);
   return out;
 }
 
@@ -131,23 +139,24 @@ Status runPlanScenarios(rhi::Device& device, const FrameTarget& target, uint32_t
       {"8 heads animated, coverage-sized", 8, true, true, true},
       {"8 heads static, coverage-sized", 8, false, true, true},
   };
-  std::printf("%-34s %7s %11s %11s %8s %9s %10s %9s  %s\n", "scenario", "passes", "gpu ms", "wall ms", "MiB",
-              "gpu ratio", "wall ratio", "mem ratio", "light-texture sides");
+  std::printf("%-34s %6s %10s %10s %10s %7s %6s %6s %6s %6s  %s\n", "scenario", "passes", "gpu ms", "wall ms",
+              "cpu ms", "MiB", "gpu x", "wall x", "cpu x", "mem x", "light-texture sides");
   Measured base;
   for (const Scenario& scenario : scenarios) {
     DERMIS_ASSIGN_OR_RETURN(Measured m, measure(device, scenario, target, frames));
     if (&scenario == &scenarios[0]) base = m;
     auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
-    std::printf("%-34s %7u %11.3f %11.3f %8.2f %9.3f %10.3f %9.3f  %s\n", scenario.name, m.passes, m.gpuMs,
-                m.wallMs, double(m.planBytes) / (1024.0 * 1024.0), ratio(m.gpuMs, base.gpuMs),
-                ratio(m.wallMs, base.wallMs), ratio(double(m.planBytes), double(base.planBytes)),
-                m.lightSizes.c_str());
+    std::printf("%-34s %6u %10.3f %10.3f %10.3f %7.2f %6.3f %6.3f %6.3f %6.3f  %s\n", scenario.name, m.passes,
+                m.gpuMs, m.wallMs, m.cpuMs, double(m.planBytes) / (1024.0 * 1024.0),
+                ratio(m.gpuMs, base.gpuMs), ratio(m.wallMs, base.wallMs), ratio(m.cpuMs, base.cpuMs),
+                ratio(double(m.planBytes), double(base.planBytes)), m.lightSizes.c_str());
     std::fflush(stdout);
   }
   std::printf(
       "(median of %u frames after 3 warm-up frames; passes: recorded per frame over all characters, "
       "refinement counted apart from skinning; MiB: the frame plan's resources; ratios against the first "
-      "row; gpu ms from timestamps, wall ms = record + submit + wait)\n",
+      "row (x); gpu ms from timestamps, wall ms = record + submit + wait, cpu ms = process CPU time of the "
+      "same)\n",
       frames);
   return okStatus();
 }

@@ -103,10 +103,12 @@ Result<FinalPass> FinalPass::create(rhi::Device& device, ShaderCache& shaders, c
 
   // The light texture has one level and is sampled at texel rate or below; clamping keeps chart texels at the
   // texture's border from blending with the opposite edge.
-  rhi::SamplerDesc light;
-  light.mipFilter = rhi::Filter::Nearest;
-  light.debugName = "dermis.final.light";
-  DERMIS_ASSIGN_OR_RETURN(pass.lightSampler_, rhi::own(device, device.createSampler(light)));
+  if (!config.directLighting) {
+    rhi::SamplerDesc light;
+    light.mipFilter = rhi::Filter::Nearest;
+    light.debugName = "dermis.final.light";
+    DERMIS_ASSIGN_OR_RETURN(pass.lightSampler_, rhi::own(device, device.createSampler(light)));
+  }
   rhi::SamplerDesc material;
   material.addressU = material.addressV = rhi::AddressMode::Repeat;
   material.maxAnisotropy = config.maxAnisotropy;

@@ -98,7 +98,7 @@ class FinalPass {
   Config config_;
   float clipYSign_ = 1.0f;
   rhi::OwnedPipeline pipeline_;
-  rhi::OwnedSampler lightSampler_;
+  rhi::OwnedSampler lightSampler_;  // the light texture's; none with directLighting
   rhi::OwnedSampler materialSampler_;
   rhi::OwnedSampler shadowSampler_;  // directLighting with shadows
 };
