@@ -1,4 +1,5 @@
-# GoogleTest under CTest. Labels: unit (mock RHI or CPU only, no GPU), gl (OpenGL through EGL on Mesa llvmpipe).
+# GoogleTest under CTest. Labels: unit (mock RHI or CPU only, no GPU), gl (OpenGL through EGL on Mesa llvmpipe),
+# stability (extreme inputs, CPU and device; tests/stability).
 include(GoogleTest)
 
 # Test data from ../shared/assets; DERMIS_ASSETS_DIR in the environment overrides the configured default.
@@ -35,3 +36,4 @@ add_subdirectory(image)
 add_subdirectory(subdiv)
 add_subdirectory(plugin)
 add_subdirectory(view)
+add_subdirectory(stability)

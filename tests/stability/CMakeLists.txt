@@ -1,0 +1,9 @@
+# The stability suite (label stability): the whole pipeline and each pass on extreme inputs (docs/stability.md).
+# Device-backed cases are parameterised by backend through stability_device.h; only "gl" exists so far.
+add_library(dermis_stability_support STATIC stability_checks.cpp stability_device.cpp stability_frame.cpp)
+target_link_libraries(dermis_stability_support PUBLIC dermis::dermis dermis::egl dermis::rhi_gl dermis_test_support)
+dermis_set_warnings(dermis_stability_support)
+
+dermis_add_test(dermis_stability_lighting_gl_tests LABEL stability
+  SOURCES lighting_stability_gl_test.cpp
+  LIBRARIES dermis_stability_support)
