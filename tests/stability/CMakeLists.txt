@@ -7,3 +7,8 @@ dermis_set_warnings(dermis_stability_support)
 dermis_add_test(dermis_stability_lighting_gl_tests LABEL stability
   SOURCES lighting_stability_gl_test.cpp
   LIBRARIES dermis_stability_support)
+
+# CPU only: the diffusion profiles' math at the extremes (profile_cases.h is the GPU kernels' hook).
+dermis_add_test(dermis_stability_profile_tests LABEL stability
+  SOURCES profile_stability_test.cpp
+  LIBRARIES dermis::dermis)
