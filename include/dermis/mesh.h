@@ -27,7 +27,7 @@ struct ControlMesh {
   std::vector<uint32_t> faceVertexIndices;  // into positions, sum(faceVertexCounts) entries
   std::vector<glm::vec2> uvs;               // face-varying values
   std::vector<uint32_t> faceUvIndices;      // into uvs, parallel to faceVertexIndices (empty: no UVs)
-  std::vector<glm::vec3> normals;           // per control vertex, optional (computed when empty)
+  std::vector<glm::vec3> normals;           // per control vertex, optional (computed when empty or zero)
   std::vector<glm::uvec4> joints;           // per control vertex, indices into the skin's joints
   std::vector<glm::vec4> weights;           // per control vertex, summing to 1
   std::vector<EdgeCrease> creases;

@@ -153,17 +153,16 @@ Result<RenderMesh> triangulate(const ControlMesh& mesh) {
     }
     corner += count;
   }
-  if (!mesh.normals.empty()) {
-    out.normals.reserve(out.positions.size());
-    for (uint32_t v : controlVertexOf) out.normals.push_back(glm::normalize(mesh.normals[v]));
-  } else {
-    // Normals are computed on the welded cage so UV seams do not show as shading seams.
-    std::vector<uint32_t> weldedIndices;
-    weldedIndices.reserve(out.indices.size());
-    for (uint32_t i : out.indices) weldedIndices.push_back(controlVertexOf[i]);
-    const std::vector<glm::vec3> welded = computeVertexNormals(mesh.positions, weldedIndices);
-    out.normals.reserve(out.positions.size());
-    for (uint32_t v : controlVertexOf) out.normals.push_back(welded[v]);
+  // Normals are computed on the welded cage so UV seams do not show as shading seams. A host normal of zero
+  // length has no direction to normalise (it would turn NaN): that vertex takes the computed one instead.
+  std::vector<uint32_t> weldedIndices;
+  weldedIndices.reserve(out.indices.size());
+  for (uint32_t i : out.indices) weldedIndices.push_back(controlVertexOf[i]);
+  const std::vector<glm::vec3> welded = computeVertexNormals(mesh.positions, weldedIndices);
+  out.normals.reserve(out.positions.size());
+  for (uint32_t v : controlVertexOf) {
+    const float length = mesh.normals.empty() ? 0.0f : glm::length(mesh.normals[v]);
+    out.normals.push_back(length > 0.0f && std::isfinite(length) ? mesh.normals[v] / length : welded[v]);
   }
   return out;
 }

@@ -12,3 +12,8 @@ dermis_add_test(dermis_stability_lighting_gl_tests LABEL stability
 dermis_add_test(dermis_stability_profile_tests LABEL stability
   SOURCES profile_stability_test.cpp
   LIBRARIES dermis::dermis)
+
+# CPU only: subdivision, triangulation, tangents and the skinning reference at the extremes.
+dermis_add_test(dermis_stability_geometry_tests LABEL stability
+  SOURCES geometry_stability_test.cpp
+  LIBRARIES dermis::dermis)
