@@ -8,6 +8,7 @@ add_library(dermis STATIC
   core/frame.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp
+  core/lights.cpp
   core/mesh.cpp
   core/readback.cpp
   core/renderer.cpp

@@ -2,7 +2,11 @@
 // light.
 #pragma once
 
+#include <span>
+
 #include <glm/glm.hpp>
+
+#include "dermis/result.h"
 
 namespace dermis {
 
@@ -20,5 +24,10 @@ struct Light {
   float intensity = 1.0f;
   bool castsShadows = false;
 };
+
+// RendererLights error for more than kMaxLights lights, a non-finite or negative colour or intensity, a
+// non-finite point-light position, or a directional light whose direction is zero or not finite (it has no
+// direction to normalise). Renderer::recordFrame and recordTextureLighting check their lights with it.
+Status validateLights(std::span<const Light> lights);
 
 }  // namespace dermis

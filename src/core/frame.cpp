@@ -56,7 +56,8 @@ Status checkSettings(const RenderSettings& s) {
 }
 
 // The key light's view of a character: its world-space bounding sphere in the current pose. Bounding the cage
-// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per frame.
+// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per
+// frame.
 Result<BoundingSphere> characterBounds(const Character& c) {
   if (!c.geometry.isSkinned()) return boundingSphere(c.cagePositions, c.modelToWorld);
   DERMIS_ASSIGN_OR_RETURN(SkinnedVertices skinned,
@@ -77,10 +78,7 @@ Result<rhi::OwnedTexture> lightLikeTexture(rhi::Device& device, const Character&
 Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id,
                                        std::span<const Light> lights) {
   DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
-  if (lights.size() > size_t(kMaxLights))
-    return makeError(ErrorCode::InvalidArgument, MessageId::RendererLights,
-                     std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
-                         " are supported");
+  DERMIS_TRY(validateLights(lights));
   if (character->geometry.isSkinned()) {
     if (character->jointMatrices.empty())
       return rendererError(
@@ -105,10 +103,7 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
                              const RenderSettings& settings, const FrameTarget& target) {
   Impl& r = *impl_;
   rhi::Device& device = *r.device;
-  if (lights.size() > size_t(kMaxLights))
-    return makeError(ErrorCode::InvalidArgument, MessageId::RendererLights,
-                     std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
-                         " are supported");
+  DERMIS_TRY(validateLights(lights));
   DERMIS_TRY(checkSettings(settings));
   const FinalPass::Output output =
       settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;

@@ -63,12 +63,15 @@ Result<FrameOutputs> renderFrame(rhi::Device& device, const FrameCase& frame) {
   DERMIS_TRY(device.submit(*list));
   DERMIS_TRY(device.waitIdle());
 
+  if (frame.inspect) DERMIS_TRY(frame.inspect(*renderer, id));
   FrameOutputs out;
-  DERMIS_ASSIGN_OR_RETURN(out.light, readView(device, *renderer, id, DebugView::LightTexture));
-  if (frame.settings.dilation) {
+  if (frame.readLightTextures) {
+    DERMIS_ASSIGN_OR_RETURN(out.light, readView(device, *renderer, id, DebugView::LightTexture));
+  }
+  if (frame.readLightTextures && frame.settings.dilation) {
     DERMIS_ASSIGN_OR_RETURN(out.dilated, readView(device, *renderer, id, DebugView::DilatedLight));
   }
-  if (frame.settings.blur) {
+  if (frame.readLightTextures && frame.settings.blur) {
     DERMIS_ASSIGN_OR_RETURN(out.blurred, readView(device, *renderer, id, DebugView::BlurredLight));
   }
   DERMIS_ASSIGN_OR_RETURN(out.color, readTexture(device, color.get(), size, size, colorFormat));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -20,12 +21,17 @@ struct FrameCase {
   std::vector<Light> lights;
   RenderSettings settings;
   uint32_t imageSize = 128;  // the final image is imageSize^2, RGBA16F (RGBA8_SRGB with toneMap)
+  // false: the light, dilated and blurred textures are not read back (an 8192^2 light texture would be 1 GiB
+  // of floats); `inspect` can look at them on the device instead.
+  bool readLightTextures = true;
+  // Called after the frame completed, while the renderer and its textures still exist.
+  std::function<Status(Renderer&, CharacterId)> inspect;
 };
 
 struct FrameOutputs {
-  TexturePixels light;    // always
-  TexturePixels dilated;  // empty with dilation off
-  TexturePixels blurred;  // empty with blur off
+  TexturePixels light;    // empty without readLightTextures
+  TexturePixels dilated;  // empty with dilation off or without readLightTextures
+  TexturePixels blurred;  // empty with blur off or without readLightTextures
   TexturePixels color;    // the final image, row 0 at the bottom
 };
 
