@@ -131,6 +131,21 @@ TEST_P(Frames, DegenerateUvTrianglesRenderFinite) {
   }
 }
 
+// Every vertex at one point (a character scaled to nothing): without shadows every stage is finite (no
+// triangle has area, nothing is covered); with shadows the bounding sphere has radius 0, no shadow map can be
+// fitted to it, and the frame fails with RendererShadow rather than render a degenerate projection.
+TEST_P(Frames, CollapsedCharacterRendersFiniteWithoutShadowsAndIsAClearErrorWithThem) {
+  FrameCase frame = planeFrame();
+  for (glm::vec3& p : frame.character.cage.positions) p = glm::vec3(0.0f);
+  frame.settings.shadows = false;
+  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), frame));
+  expectEveryStageFinite(out);
+  frame.settings.shadows = true;
+  auto shadowed = renderFrame(device(), frame);
+  ASSERT_FALSE(shadowed.ok());
+  EXPECT_EQ(shadowed.error().id, uint32_t(MessageId::RendererShadow)) << shadowed.error().describe();
+}
+
 // The final pass clamps the exponent to >= 1 (final.frag: max(1, exponent x map)), so 0 renders exactly as
 // 1 and pow(0, 0) never occurs. At 1e4 the normalised lobe peaks at (1e4 + 8) / 8 = 1251 times the light:
 // still finite, and bounded by diffuse + intensity x (n + 8) / 8 x I (N.H, N.L <= 1).
