@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/gpu_mesh.h"
@@ -129,6 +130,49 @@ TEST_P(Frames, DegenerateUvTrianglesRenderFinite) {
     EXPECT_NEAR(stats.max.x, expected, expected * kHalfUlp);
     EXPECT_NEAR(stats.min.x, expected, expected * kHalfUlp);
   }
+}
+
+// A flat disc of 64 triangles around one 64-valent vertex, Loop-refined twice, through the whole pipeline: a
+// planar cage has a planar limit surface with every normal +Z, so every covered texel and every pixel of the
+// disc is I cos(30 degrees) exactly (half-float conversions as in lighting_stability_gl_test.cpp). A cage
+// with an edge shared by three faces fails addCharacter with SubdivTopology, naming the edge.
+TEST_P(Frames, SixtyFourValentDiscRendersExactlyAndANonManifoldCageIsRejected) {
+  FrameCase frame = planeFrame();
+  ControlMesh& disc = frame.character.cage;
+  disc = ControlMesh{};
+  disc.positions.push_back({0, 0, 0});
+  disc.uvs.push_back({0.5f, 0.5f});
+  constexpr uint32_t kValence = 64;
+  for (uint32_t i = 0; i < kValence; ++i) {
+    const float a = 2.0f * glm::pi<float>() * float(i) / kValence;
+    disc.positions.push_back({0.1f * std::cos(a), 0.1f * std::sin(a), 0.0f});
+    disc.uvs.push_back({0.5f + 0.4f * std::cos(a), 0.5f + 0.4f * std::sin(a)});
+    disc.faceVertexCounts.push_back(3);
+    disc.faceVertexIndices.insert(disc.faceVertexIndices.end(), {0, 1 + i, 1 + (i + 1) % kValence});
+  }
+  disc.faceUvIndices = disc.faceVertexIndices;
+  frame.character.subdivision.level = 2;
+  frame.settings.specular = false;
+  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), frame));
+  expectEveryStageFinite(out);
+  const double expected = std::cos(glm::radians(30.0));
+  const CoveredStats light = coveredStats(out.light), blurred = coveredStats(out.blurred);
+  ASSERT_GT(light.texels, 0u);
+  EXPECT_NEAR(light.min.x, expected, expected / 2048.0);
+  EXPECT_NEAR(light.max.x, expected, expected / 2048.0);
+  EXPECT_NEAR(blurred.min.x, expected, 3.0 * expected / 2048.0);
+  EXPECT_NEAR(blurred.max.x, expected, 3.0 * expected / 2048.0);
+
+  ControlMesh& fin = frame.character.cage;
+  fin = ControlMesh{};
+  fin.positions = {{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}, {0, -0.1f, 0}, {0, 0, 0.1f}};
+  fin.faceVertexCounts = {3, 3, 3};
+  fin.faceVertexIndices = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+  auto rejected = renderFrame(device(), frame);
+  ASSERT_FALSE(rejected.ok());
+  EXPECT_EQ(rejected.error().id, uint32_t(MessageId::SubdivTopology)) << rejected.error().describe();
+  EXPECT_NE(rejected.error().message.find("non-manifold edge (0, 1)"), std::string::npos)
+      << rejected.error().describe();
 }
 
 // Every vertex at one point (a character scaled to nothing): without shadows every stage is finite (no

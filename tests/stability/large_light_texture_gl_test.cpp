@@ -114,6 +114,7 @@ TEST_P(LargeLightTexture, Size8192SquaredLightsEveryCoveredTexelExactly) {
   frame.settings.blur = false;
   frame.settings.specular = false;
   frame.settings.shadowMapSize = 1024;
+  frame.settings.shadowPcfTaps = 1;  // one hardware-filtered lookup: PCF's cost is not what is tested here
   frame.imageSize = 64;
   frame.readLightTextures = false;
   const float expected = float(std::cos(30.0 * 3.14159265358979323846 / 180.0));
