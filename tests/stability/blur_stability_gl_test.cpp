@@ -1,6 +1,7 @@
 // Dilation and blur of the default head's light texture at the extremes of the blur radius: 0, sub-texel
 // (0.25 texel), the default 12, and wider than the whole character (1000 texels on a 256^2 texture), each
-// through a whole frame, checking every stage's output against its input:
+// through a whole frame with the compute and the fragment blur, checking every stage's output against its
+// input:
 //   - every texel of every stage finite;
 //   - dilation keeps every chart texel bit for bit;
 //   - radius 0 leaves the light exactly as dilation gave it;
@@ -105,40 +106,48 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
   //                 with a margin, on this asset. A profile-driven kernel (issue 6) has to handle this case.
   for (const RadiusCase& c : {RadiusCase{0.0f, 0.0, 0.025}, RadiusCase{0.25f, 1e-3, 0.025},
                               RadiusCase{12.0f, 2e-3, 0.05}, RadiusCase{1000.0f, 0.2, 0.2}}) {
-    SCOPED_TRACE("blur radius " + std::to_string(c.radius) + " texels");
-    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), headFrame(c.radius)));
-    ASSERT_TRUE(allFinite(out.light, "light texture"));
-    ASSERT_TRUE(allFinite(out.dilated, "dilated light"));
-    ASSERT_TRUE(allFinite(out.blurred, "blurred light"));
-    ASSERT_TRUE(allFinite(out.color, "final image"));
+    for (auto variant :
+         {RenderSettings::BlurImplementation::Compute, RenderSettings::BlurImplementation::Fragment}) {
+      const bool fragment = variant == RenderSettings::BlurImplementation::Fragment;
+      SCOPED_TRACE("blur radius " + std::to_string(c.radius) + " texels, " +
+                   (fragment ? "fragment" : "compute"));
+      FrameCase frame = headFrame(c.radius);
+      frame.settings.blurImplementation = variant;
+      STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), frame));
+      ASSERT_TRUE(allFinite(out.light, "light texture"));
+      ASSERT_TRUE(allFinite(out.dilated, "dilated light"));
+      ASSERT_TRUE(allFinite(out.blurred, "blurred light"));
+      ASSERT_TRUE(allFinite(out.color, "final image"));
 
-    const CoveredStats input = coveredStats(out.dilated);
-    glm::dvec3 chartLight(0.0), chartBlurred(0.0);
-    size_t changed = 0, outside = 0;
-    for (uint32_t y = 0; y < kLightSize; ++y)
-      for (uint32_t x = 0; x < kLightSize; ++x) {
-        const float* l = texel(out.light, x, y);
-        const float* d = texel(out.dilated, x, y);
-        const float* b = texel(out.blurred, x, y);
-        if (l[3] > 0.0f) {
-          for (int k = 0; k < 4; ++k) changed += d[k] != l[k];
-          for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
+      const CoveredStats input = coveredStats(out.dilated);
+      glm::dvec3 chartLight(0.0), chartBlurred(0.0);
+      size_t changed = 0, outside = 0;
+      for (uint32_t y = 0; y < kLightSize; ++y)
+        for (uint32_t x = 0; x < kLightSize; ++x) {
+          const float* l = texel(out.light, x, y);
+          const float* d = texel(out.dilated, x, y);
+          const float* b = texel(out.blurred, x, y);
+          if (l[3] > 0.0f) {
+            for (int k = 0; k < 4; ++k) changed += d[k] != l[k];
+            for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
+          }
+          if (c.radius == 0.0f) {
+            for (int k = 0; k < 4; ++k) changed += b[k] != d[k];
+          }
+          if (!(d[3] > 0.0f)) continue;
+          for (int k = 0; k < 3; ++k)
+            outside +=
+                b[k] < input.min[k] * (1.0 - 1.0 / 1024.0) || b[k] > input.max[k] * (1.0 + 1.0 / 1024.0);
         }
-        if (c.radius == 0.0f) {
-          for (int k = 0; k < 4; ++k) changed += b[k] != d[k];
-        }
-        if (!(d[3] > 0.0f)) continue;
-        for (int k = 0; k < 3; ++k)
-          outside += b[k] < input.min[k] * (1.0 - 1.0 / 1024.0) || b[k] > input.max[k] * (1.0 + 1.0 / 1024.0);
+      EXPECT_EQ(changed, 0u) << "texels dilation changed on the charts, or radius 0 changed at all";
+      EXPECT_EQ(outside, 0u) << "blurred texels outside [min, max] of the covered input";
+      for (int k = 0; k < 3; ++k) {
+        const double ratio = chartBlurred[k] / chartLight[k];
+        EXPECT_LE(std::abs(ratio - 1.0), c.energyBound) << "channel " << k << ": energy ratio " << ratio;
       }
-    EXPECT_EQ(changed, 0u) << "texels dilation changed on the charts, or radius 0 changed at all";
-    EXPECT_EQ(outside, 0u) << "blurred texels outside [min, max] of the covered input";
-    for (int k = 0; k < 3; ++k) {
-      const double ratio = chartBlurred[k] / chartLight[k];
-      EXPECT_LE(std::abs(ratio - 1.0), c.energyBound) << "channel " << k << ": energy ratio " << ratio;
+      const double seam = seamDifference(out.blurred, mesh);
+      EXPECT_LE(seam, c.seamBound) << "seam difference relative to the brightest texel";
     }
-    const double seam = seamDifference(out.blurred, mesh);
-    EXPECT_LE(seam, c.seamBound) << "seam difference relative to the brightest texel";
   }
 }
 

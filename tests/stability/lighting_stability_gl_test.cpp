@@ -124,6 +124,52 @@ TEST_P(Lighting, IntensityTenThousandStaysExactAndSumsPastHalfMaxClampTo65504) {
   EXPECT_TRUE(coveredTexelsHold(clamped.color, glm::dvec3(65504.0), true, 0.0, "final image, 3 x 2.5e4"));
 }
 
+TEST_P(Lighting, LightsUpToFloatMaxSaturateInHdrAndToneMapToWhite) {
+  // 3 x 2.5e4, and one light of 3e38 (finite, so valid): its highlight, 0.18 x (20 + 8) / 8 x 3e38, overflows
+  // float to +Inf in the shader, which the ACES fit would turn into Inf / Inf = NaN. The final pass saturates
+  // at 65504 first: the HDR image holds 65504 and the tone-mapped one is white on the whole square.
+  const std::vector<std::vector<Light>> cases = {
+      {directionalAt(0.0, 2.5e4f, true), directionalAt(0.0, 2.5e4f), directionalAt(0.0, 2.5e4f)},
+      {directionalAt(0.0, 3e38f, true)}};
+  for (const std::vector<Light>& lights : cases) {
+    SCOPED_TRACE(std::to_string(lights.size()) + " lights of " + std::to_string(lights[0].intensity));
+    for (bool toneMap : {false, true}) {
+      FrameCase frame = planeFrame(lights);
+      frame.settings.specular = true;
+      frame.settings.toneMap = toneMap;
+      STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), frame));
+      EXPECT_TRUE(allFinite(out.light, "light texture"));
+      EXPECT_TRUE(allFinite(out.blurred, "blurred light"));
+      EXPECT_TRUE(allFinite(out.color, "final image"));
+      EXPECT_TRUE(coveredTexelsHold(out.color, glm::dvec3(toneMap ? 1.0 : 65504.0), true, 0.0,
+                                    toneMap ? "tone-mapped image" : "HDR image"));
+    }
+  }
+}
+
+TEST_P(Lighting, PointLightOnTheSurfaceAndBehindItStaysFinite) {
+  // A point light at the square's centre: its distance is clamped to 1e-4 (lights.glsl), so irradiance near
+  // the centre is at most I / 1e-8 and clamps to 65504; everywhere it is finite and non-negative. Behind the
+  // square (z < 0) it lights nothing.
+  for (float z : {0.0f, 1e-6f, -0.05f}) {
+    SCOPED_TRACE("point light at z = " + std::to_string(z));
+    Light point;
+    point.type = LightType::Point;
+    point.position = {0.0f, 0.0f, z};
+    point.intensity = 1.0f;
+    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), planeFrame({point})));
+    EXPECT_TRUE(allFinite(out.light, "light texture"));
+    EXPECT_TRUE(allFinite(out.blurred, "blurred light"));
+    EXPECT_TRUE(allFinite(out.color, "final image"));
+    const CoveredStats stats = coveredStats(out.light);
+    EXPECT_GE(stats.min.x, 0.0);
+    EXPECT_LE(stats.max.x, 65504.0);
+    if (z < 0.0f) {
+      EXPECT_EQ(stats.max.x, 0.0);
+    }
+  }
+}
+
 }  // namespace
 
 STABILITY_ON_EVERY_BACKEND(Lighting);
