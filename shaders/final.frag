@@ -47,8 +47,8 @@ void main() {
 #endif
 
   // Saturate at the largest finite half: bright lights with a narrow highlight ((n + 8) / 8 is 1251 at n = 1e4)
-  // exceed it, and an RGBA16F target may then store +Inf (the conversion is the driver's choice), which the
-  // ACES fit would turn into NaN.
+  // exceed it, and finite lights near FLT_MAX overflow float to +Inf. An RGBA16F target may store either as
+  // +Inf (the conversion is the driver's choice), and the ACES fit turns +Inf into NaN.
   color = min(color, vec3(65504.0));
 #ifdef DERMIS_TONEMAP
   outColor = vec4(dermisTonemapAcesFit(color * params.camera.w), 1.0);
