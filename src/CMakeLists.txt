@@ -10,6 +10,7 @@ add_library(dermis STATIC
   core/frame_plan_format.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp
+  core/lights.cpp
   core/mesh.cpp
   core/readback.cpp
   core/renderer.cpp

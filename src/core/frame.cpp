@@ -88,10 +88,7 @@ Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan)
 Status Renderer::recordTextureLighting(rhi::CommandList& list, CharacterId id,
                                        std::span<const Light> lights) {
   DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
-  if (lights.size() > size_t(kMaxLights))
-    return makeError(ErrorCode::InvalidArgument, MessageId::RendererLights,
-                     std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
-                         " are supported");
+  DERMIS_TRY(validateLights(lights));
   if (character->geometry.isSkinned()) {
     if (character->jointMatrices.empty())
       return rendererError(

@@ -146,10 +146,7 @@ uint64_t FramePlan::resourceBytes() const {
 Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<const Light> lights,
                                                const RenderSettings& settings,
                                                const FrameTarget& target) const {
-  if (lights.size() > size_t(kMaxLights))
-    return makeError(ErrorCode::InvalidArgument, MessageId::RendererLights,
-                     std::to_string(lights.size()) + " lights given; at most " + std::to_string(kMaxLights) +
-                         " are supported");
+  DERMIS_TRY(validateLights(lights));
   DERMIS_TRY(checkSettings(settings));
   const FinalPass::Output output =
       settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
