@@ -14,6 +14,7 @@ endif()
 option(DERMIS_BUILD_TESTS "Build the test suite" ON)
 option(DERMIS_BUILD_EXAMPLES "Build dermis-render, dermis-view and dermis-bench" ON)
 option(DERMIS_WITH_GLFW "Build the GLFW integration and dermis-view" ON)
+option(DERMIS_WITH_VULKAN "Build the Vulkan backend (libvulkan, SPIR-V shaders through glslangValidator)" ON)
 option(DERMIS_WITH_IMPORT "Build the glTF/texture import library (tinygltf, OpenImageIO)" ON)
 option(DERMIS_WARNINGS_AS_ERRORS "Treat warnings in Dermis's own code as errors" ON)
 

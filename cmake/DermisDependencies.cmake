@@ -49,6 +49,12 @@ if(DERMIS_WITH_IMPORT)
   target_link_libraries(dermis_openimageio INTERFACE "${DERMIS_OIIO_LIBRARY}" "${DERMIS_OIIO_UTIL_LIBRARY}")
 endif()
 
+if(DERMIS_WITH_VULKAN)
+  # Debian: libvulkan-dev (loader and headers), glslang-tools (glslangValidator compiles the SPIR-V variants).
+  find_package(Vulkan REQUIRED)
+  find_program(DERMIS_GLSLANG_EXECUTABLE glslangValidator REQUIRED DOC "GLSL to SPIR-V compiler (Debian: glslang-tools)")
+endif()
+
 if(DERMIS_WITH_GLFW)
   find_package(glfw3 REQUIRED CONFIG)
 endif()

@@ -11,3 +11,6 @@ dermis_set_warnings(dermis_rhi)
 
 add_subdirectory(mock)
 add_subdirectory(gl)
+if(DERMIS_WITH_VULKAN)
+  add_subdirectory(vulkan)
+endif()

@@ -18,6 +18,10 @@ namespace dermis::rhi {
   X(DeviceDebugMessage, 1005, "rhi.device.debug_message")                     \
   X(DeviceInfo, 1006, "rhi.device.info")                                      \
   X(DeviceContextFailed, 1007, "rhi.device.context_failed")                   \
+  /* Vulkan device: 1010-1049 */                                              \
+  X(DeviceNoVulkanDevice, 1010, "rhi.device.no_vulkan_device")                \
+  X(DeviceMissingFeature, 1011, "rhi.device.missing_feature")                 \
+  X(DeviceValidationMessage, 1012, "rhi.device.validation_message")           \
   /* buffers: 1100-1199 */                                                    \
   X(BufferZeroSize, 1100, "rhi.buffer.zero_size")                             \
   X(BufferNoUsage, 1101, "rhi.buffer.no_usage")                               \
@@ -74,7 +78,9 @@ namespace dermis::rhi {
   X(CmdFormatMismatch, 2021, "rhi.cmd.format_mismatch")                       \
   X(CmdUniformTooLarge, 2022, "rhi.cmd.uniform_too_large")                    \
   X(CmdListReused, 2023, "rhi.cmd.list_reused")                               \
-  X(CmdBadArgument, 2024, "rhi.cmd.bad_argument")
+  X(CmdBadArgument, 2024, "rhi.cmd.bad_argument")                             \
+  /* Vulkan host recording: 2100-2149 */                                      \
+  X(CmdHostImageInvalid, 2100, "rhi.cmd.host_image_invalid")
 
 enum class MessageId : uint32_t {
 #define DERMIS_RHI_MESSAGE_ENUM(name, number, text) name = number,

@@ -1,0 +1,571 @@
+// Record-time validation. Each check is a lookup or a comparison; nothing here calls Vulkan.
+#include "command_list.h"
+
+#include <algorithm>
+#include <string>
+
+#include "vk_device_impl.h"
+#include "vk_util.h"
+
+namespace dermis::rhi::vulkan {
+namespace {
+
+constexpr size_t kMaxPushUniformBytes = 4096;
+
+std::string str(uint64_t value) {
+  return std::to_string(value);
+}
+
+uint32_t indexBytes(IndexType type) {
+  return type == IndexType::UInt16 ? 2 : 4;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<CommandList>> VulkanDevice::createCommandList() {
+  DERMIS_TRY(checkLost());
+  return std::unique_ptr<CommandList>(std::make_unique<VulkanCommandList>(*this));
+}
+
+Status VulkanCommandList::status() const {
+  if (failed_) return error_;
+  return okStatus();
+}
+
+Status VulkanCommandList::seal() {
+  if (sealed_)
+    return makeError(ErrorCode::InvalidUsage, MessageId::CmdListReused,
+                     "submit: this command list was submitted before; record a new list for each submission");
+  sealed_ = true;
+  if (failed_) return error_;
+  if (pass_)
+    return makeError(ErrorCode::InvalidUsage, MessageId::CmdUnclosedRenderPass,
+                     "submit: a render pass is still open (missing endRenderPass)");
+  if (labelDepth_)
+    return makeError(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
+                     "submit: " + str(labelDepth_) + " debug label(s) still open (missing endDebugLabel)");
+  return okStatus();
+}
+
+void VulkanCommandList::fail(ErrorCode code, MessageId id, std::string message) {
+  if (failed_) return;
+  failed_ = true;
+  error_ = makeError(code, id, std::move(message));
+}
+
+template <class HandleT>
+auto* VulkanCommandList::use(HandleT handle, const char* kind, const char* call) {
+  auto* object = device_.object(handle);
+  if (object)
+    remember(handle);
+  else
+    fail(ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
+         std::string(call) + ": " + (handle.isNull() ? "null " : "destroyed (stale) ") + kind + " handle");
+  return object;
+}
+
+bool VulkanCommandList::checkNotInPass(const char* call) {
+  if (!pass_) return true;
+  fail(ErrorCode::InvalidUsage, MessageId::CmdBadArgument,
+       std::string(call) + " inside a render pass; copies and transfers go between passes");
+  return false;
+}
+
+bool VulkanCommandList::checkBindingNumber(BindingType type, uint32_t binding, const char* call) {
+  const Limits& limits = device_.limits();
+  const uint32_t limit = type == BindingType::UniformBuffer    ? limits.maxUniformBindings
+                         : type == BindingType::StorageBuffer  ? limits.maxStorageBindings
+                         : type == BindingType::SampledTexture ? limits.maxTextureUnits
+                                                               : limits.maxImageUnits;
+  if (binding < limit) return true;
+  fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+       std::string(call) + ": binding " + str(binding) + " is beyond the device's " + str(limit) + " " +
+           bindingTypeName(type) + " binding points");
+  return false;
+}
+
+// ---- render passes ----------------------------------------------------------------------------------------
+
+void VulkanCommandList::beginRenderPass(const RenderPassDesc& desc) {
+  if (!recording()) return;
+  const char* call = "beginRenderPass";
+  if (pass_)
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdNestedRenderPass,
+                "beginRenderPass inside an open render pass (end the previous pass first)");
+  if (desc.colors.empty() && desc.depth.texture.isNull())
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument, "beginRenderPass: no attachments");
+  if (desc.colors.size() > device_.limits().maxDrawBuffers)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "beginRenderPass: " + str(desc.colors.size()) + " colour attachments, the device draws to " +
+                    str(device_.limits().maxDrawBuffers));
+
+  PassState pass;
+  pass.labelDepth = labelDepth_;
+  uint32_t width = 0, height = 0;
+  auto checkSize = [&](const VulkanTexture& texture, uint32_t mip) {
+    const uint32_t w = mipExtent(texture.desc.width, mip), h = mipExtent(texture.desc.height, mip);
+    if (width == 0) width = w, height = h;
+    if (w == width && h == height) return true;
+    fail(ErrorCode::InvalidArgument, MessageId::CmdAttachmentSizeMismatch,
+         "beginRenderPass: " + describe("attachment", texture.desc.debugName) + " is " + str(w) + "x" +
+             str(h) + ", the pass's other attachments " + str(width) + "x" + str(height));
+    return false;
+  };
+  for (const ColorAttachment& color : desc.colors) {
+    const VulkanTexture* texture = use(color.texture, "colour attachment texture", call);
+    if (!texture) return;
+    if (!hasFlag(texture->desc.usage, TextureUsage::RenderTarget))
+      return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                  "beginRenderPass: colour attachment " + describe("texture", texture->desc.debugName) +
+                      " was created without RenderTarget usage");
+    if (color.mipLevel >= texture->desc.mipLevels)
+      return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                  "beginRenderPass: colour attachment " + describe("texture", texture->desc.debugName) +
+                      " has no mip level " + str(color.mipLevel));
+    if (!checkSize(*texture, color.mipLevel)) return;
+    pass.colors.push_back(texture->desc.format);
+    pass.attachments.push_back(color.texture);
+  }
+  if (!desc.depth.texture.isNull()) {
+    const VulkanTexture* texture = use(desc.depth.texture, "depth attachment texture", call);
+    if (!texture) return;
+    if (!hasFlag(texture->desc.usage, TextureUsage::DepthTarget))
+      return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                  "beginRenderPass: depth attachment " + describe("texture", texture->desc.debugName) +
+                      " was created without DepthTarget usage");
+    if (!checkSize(*texture, 0)) return;
+    pass.depth = texture->desc.format;
+    pass.attachments.push_back(desc.depth.texture);
+  }
+  // The pass's own label (its debugName) takes one group of the device's label limit.
+  if (!desc.debugName.empty() && labelDepth_ + 2 >= device_.limits().maxDebugGroupDepth)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "beginRenderPass: debug groups nest deeper than the device's label limit");
+  pass_ = std::move(pass);
+  recorded_.commands.push_back(cmd::BeginRenderPass{uint32_t(recorded_.passes.size())});
+  recorded_.passes.push_back(desc);
+}
+
+void VulkanCommandList::endRenderPass() {
+  if (!recording()) return;
+  if (!pass_)
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdEndWithoutBegin,
+                "endRenderPass without beginRenderPass");
+  if (labelDepth_ != pass_->labelDepth)
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
+                "endRenderPass: a debug label opened inside the pass is still open");
+  pass_.reset();
+  recorded_.commands.push_back(cmd::EndRenderPass{});
+}
+
+void VulkanCommandList::setViewport(const Viewport& viewport) {
+  if (!recording()) return;
+  if (!(viewport.width >= 0 && viewport.height >= 0))
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "setViewport: negative width or height");
+  recorded_.commands.push_back(cmd::SetViewport{viewport});
+}
+
+void VulkanCommandList::setScissor(const Rect& rect) {
+  if (!recording()) return;
+  recorded_.commands.push_back(cmd::SetScissor{rect});
+}
+
+// ---- state ------------------------------------------------------------------------------------------------
+
+void VulkanCommandList::bindPipeline(PipelineHandle pipeline) {
+  if (!recording() || !use(pipeline, "pipeline", "bindPipeline")) return;
+  pipeline_ = pipeline;
+  recorded_.commands.push_back(cmd::BindPipeline{pipeline});
+}
+
+void VulkanCommandList::bindVertexBuffer(uint32_t slot, BufferHandle buffer, uint64_t offset) {
+  if (!recording()) return;
+  const VulkanBuffer* object = use(buffer, "vertex buffer", "bindVertexBuffer");
+  if (!object) return;
+  if (slot >= device_.limits().maxVertexBindings)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "bindVertexBuffer: slot " + str(slot) + " is beyond the device's " +
+                    str(device_.limits().maxVertexBindings));
+  if (!hasFlag(object->desc.usage, BufferUsage::Vertex))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "bindVertexBuffer: " + describe("buffer", object->desc.debugName) + " lacks Vertex usage");
+  if (offset >= object->desc.size)
+    return fail(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
+                "bindVertexBuffer: offset " + str(offset) + " is past the end of " +
+                    describe("buffer", object->desc.debugName));
+  vertexSlots_ |= 1u << slot;
+  recorded_.commands.push_back(cmd::BindVertexBuffer{slot, buffer, offset});
+}
+
+void VulkanCommandList::bindIndexBuffer(BufferHandle buffer, IndexType type, uint64_t offset) {
+  if (!recording()) return;
+  const VulkanBuffer* object = use(buffer, "index buffer", "bindIndexBuffer");
+  if (!object) return;
+  if (!hasFlag(object->desc.usage, BufferUsage::Index))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "bindIndexBuffer: " + describe("buffer", object->desc.debugName) + " lacks Index usage");
+  if (offset % indexBytes(type) || offset >= object->desc.size)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "bindIndexBuffer: offset " + str(offset) +
+                    " is unaligned for the index type or past the end of " +
+                    describe("buffer", object->desc.debugName));
+  indexType_ = type;
+  recorded_.commands.push_back(cmd::BindIndexBuffer{buffer, type, offset});
+}
+
+void VulkanCommandList::bindBufferRange(BindingType type, uint32_t binding, BufferHandle buffer,
+                                        uint64_t offset, uint64_t size, const char* call) {
+  if (!recording()) return;
+  const bool uniform = type == BindingType::UniformBuffer;
+  const VulkanBuffer* object = use(buffer, uniform ? "uniform buffer" : "storage buffer", call);
+  if (!object || !checkBindingNumber(type, binding, call)) return;
+  auto name = [&] { return describe("buffer", object->desc.debugName); };
+  if (!hasFlag(object->desc.usage, uniform ? BufferUsage::Uniform : BufferUsage::Storage))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                std::string(call) + ": " + name() + " lacks " + (uniform ? "Uniform" : "Storage") + " usage");
+  const uint32_t alignment = uniform ? device_.limits().uniformAlignment : device_.limits().storageAlignment;
+  if (offset % alignment)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                std::string(call) + ": offset " + str(offset) + " is not a multiple of the device's " +
+                    str(alignment) + "-byte offset alignment");
+  if (offset >= object->desc.size || size > object->desc.size - offset)
+    return fail(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
+                std::string(call) + ": range at " + str(offset) + " of " + str(size) + " bytes is outside " +
+                    name() + " (" + str(object->desc.size) + " bytes)");
+  if (size == 0) size = object->desc.size - offset;
+  bindings_[binding] = Binding{type, {}};
+  recorded_.commands.push_back(cmd::BindBufferRange{type, binding, buffer, offset, size});
+}
+
+void VulkanCommandList::bindUniformBuffer(uint32_t binding, BufferHandle buffer, uint64_t offset,
+                                          uint64_t size) {
+  bindBufferRange(BindingType::UniformBuffer, binding, buffer, offset, size, "bindUniformBuffer");
+}
+
+void VulkanCommandList::bindStorageBuffer(uint32_t binding, BufferHandle buffer, uint64_t offset,
+                                          uint64_t size) {
+  bindBufferRange(BindingType::StorageBuffer, binding, buffer, offset, size, "bindStorageBuffer");
+}
+
+void VulkanCommandList::bindTexture(uint32_t binding, TextureHandle texture, SamplerHandle sampler) {
+  if (!recording()) return;
+  const char* call = "bindTexture";
+  const VulkanTexture* object = use(texture, "texture", call);
+  if (!object || !use(sampler, "sampler", call) ||
+      !checkBindingNumber(BindingType::SampledTexture, binding, call))
+    return;
+  if (!hasFlag(object->desc.usage, TextureUsage::Sampled))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "bindTexture: " + describe("texture", object->desc.debugName) + " lacks Sampled usage");
+  bindings_[binding] = Binding{BindingType::SampledTexture, texture};
+  recorded_.commands.push_back(cmd::BindTexture{binding, texture, sampler});
+}
+
+void VulkanCommandList::bindStorageTexture(uint32_t binding, TextureHandle texture, uint32_t mipLevel) {
+  if (!recording()) return;
+  const char* call = "bindStorageTexture";
+  const VulkanTexture* object = use(texture, "texture", call);
+  if (!object || !checkBindingNumber(BindingType::StorageTexture, binding, call)) return;
+  if (!hasFlag(object->desc.usage, TextureUsage::Storage))
+    return fail(
+        ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+        "bindStorageTexture: " + describe("texture", object->desc.debugName) + " lacks Storage usage");
+  if (mipLevel >= object->desc.mipLevels)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "bindStorageTexture: " + describe("texture", object->desc.debugName) + " has no mip level " +
+                    str(mipLevel));
+  bindings_[binding] = Binding{BindingType::StorageTexture, {}};
+  recorded_.commands.push_back(cmd::BindStorageTexture{binding, texture, mipLevel});
+}
+
+void VulkanCommandList::pushUniforms(uint32_t binding, std::span<const std::byte> data) {
+  if (!recording()) return;
+  const char* call = "pushUniforms";
+  if (data.empty())
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument, "pushUniforms: no data");
+  if (data.size() > kMaxPushUniformBytes)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdUniformTooLarge,
+                "pushUniforms: " + str(data.size()) + " bytes at binding " + str(binding) + " exceed the " +
+                    str(kMaxPushUniformBytes) + "-byte limit; use a uniform buffer");
+  if (!checkBindingNumber(BindingType::UniformBuffer, binding, call)) return;
+  // Aligned here, so the executor can bind each block straight out of one upload.
+  std::vector<std::byte>& bytes = recorded_.uniforms;
+  const uint64_t alignment = device_.limits().uniformAlignment;
+  const uint64_t offset = (bytes.size() + alignment - 1) / alignment * alignment;
+  if (offset + data.size() > UINT32_MAX)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "pushUniforms: the list holds 4 GiB already");
+  bytes.resize(offset);
+  bytes.insert(bytes.end(), data.begin(), data.end());
+  bindings_[binding] = Binding{BindingType::UniformBuffer, {}};
+  recorded_.commands.push_back(cmd::PushUniforms{binding, uint32_t(offset), uint32_t(data.size())});
+}
+
+// ---- work -------------------------------------------------------------------------------------------------
+
+bool VulkanCommandList::checkBindings(const VulkanPipeline& pipeline, const char* call) {
+  // Names are built only on failure: these checks run for every draw.
+  auto name = [&] { return describe("pipeline", pipeline.debugName); };
+  for (const BindingSlot& slot : pipeline.bindings) {
+    auto it = bindings_.find(slot.binding);
+    if (it == bindings_.end()) {
+      fail(ErrorCode::InvalidUsage, MessageId::CmdMissingBinding,
+           std::string(call) + ": " + name() + " declares " + bindingTypeName(slot.type) + " binding " +
+               str(slot.binding) + ", but nothing is bound there");
+      return false;
+    }
+    if (it->second.type != slot.type) {
+      fail(ErrorCode::InvalidUsage, MessageId::CmdBindingTypeMismatch,
+           std::string(call) + ": " + name() + " declares binding " + str(slot.binding) + " as " +
+               bindingTypeName(slot.type) + ", but a " + bindingTypeName(it->second.type) +
+               " is bound there");
+      return false;
+    }
+  }
+  return true;
+}
+
+bool VulkanCommandList::checkDrawTargets(const VulkanPipeline& pipeline, const char* call) {
+  auto name = [&] { return describe("pipeline", pipeline.debugName); };
+  if (pipeline.colorFormats != pass_->colors || pipeline.depthFormat != pass_->depth) {
+    auto list = [](const std::vector<Format>& colors, Format depth) {
+      std::string text = "[";
+      for (Format f : colors) text.append(text.size() > 1 ? ", " : "").append(formatName(f));
+      return text.append("] depth ").append(formatName(depth));
+    };
+    fail(ErrorCode::InvalidUsage, MessageId::CmdAttachmentFormatMismatch,
+         std::string(call) + ": " + name() + " renders to " +
+             list(pipeline.colorFormats, pipeline.depthFormat) + ", the render pass has " +
+             list(pass_->colors, pass_->depth));
+    return false;
+  }
+  // Sampling a texture while rendering into it is a feedback loop: undefined in GL, an error in Vulkan.
+  for (const BindingSlot& slot : pipeline.bindings) {
+    if (slot.type != BindingType::SampledTexture) continue;
+    const TextureHandle sampled = bindings_.at(slot.binding).texture;
+    if (std::find(pass_->attachments.begin(), pass_->attachments.end(), sampled) !=
+        pass_->attachments.end()) {
+      fail(ErrorCode::InvalidUsage, MessageId::CmdSampledWhileTarget,
+           std::string(call) + ": the texture at binding " + str(slot.binding) +
+               " is also an attachment of the current render pass");
+      return false;
+    }
+  }
+  for (uint32_t slot = 0; slot < pipeline.vertexBuffers.size(); ++slot) {
+    if (vertexSlots_ & (1u << slot)) continue;
+    fail(
+        ErrorCode::InvalidUsage, MessageId::CmdMissingVertexBuffer,
+        std::string(call) + ": " + name() + " reads vertex buffer slot " + str(slot) + ", but none is bound");
+    return false;
+  }
+  return true;
+}
+
+const VulkanPipeline* VulkanCommandList::pipelineFor(bool compute, const char* call) {
+  if (pipeline_.isNull()) {
+    fail(ErrorCode::InvalidUsage,
+         compute ? MessageId::CmdDispatchWithoutPipeline : MessageId::CmdDrawWithoutPipeline,
+         std::string(call) + " without a bound " + (compute ? "compute" : "graphics") + " pipeline");
+    return nullptr;
+  }
+  const VulkanPipeline* pipeline = use(pipeline_, "pipeline", call);
+  if (!pipeline) return nullptr;
+  if (pipeline->compute != compute) {
+    fail(ErrorCode::InvalidUsage, MessageId::CmdPipelineKindMismatch,
+         std::string(call) + ": the bound " + describe("pipeline", pipeline->debugName) + " is a " +
+             (pipeline->compute ? "compute" : "graphics") + " pipeline");
+    return nullptr;
+  }
+  if (compute && pass_) {
+    fail(ErrorCode::InvalidUsage, MessageId::CmdDispatchInsideRenderPass,
+         std::string(call) + " inside a render pass; end the pass first");
+    return nullptr;
+  }
+  if (!compute && !pass_) {
+    fail(ErrorCode::InvalidUsage, MessageId::CmdDrawOutsideRenderPass,
+         std::string(call) + " outside a render pass");
+    return nullptr;
+  }
+  if (!checkBindings(*pipeline, call)) return nullptr;
+  if (!compute && !checkDrawTargets(*pipeline, call)) return nullptr;
+  return pipeline;
+}
+
+void VulkanCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
+                             uint32_t firstInstance) {
+  if (!recording() || !pipelineFor(false, "draw")) return;
+  recorded_.commands.push_back(cmd::Draw{vertexCount, instanceCount, firstVertex, firstInstance});
+}
+
+void VulkanCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
+                                    int32_t vertexOffset, uint32_t firstInstance) {
+  if (!recording() || !pipelineFor(false, "drawIndexed")) return;
+  if (!indexType_)
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdMissingIndexBuffer,
+                "drawIndexed without an index buffer");
+  recorded_.commands.push_back(
+      cmd::DrawIndexed{indexCount, instanceCount, firstIndex, vertexOffset, firstInstance});
+}
+
+void VulkanCommandList::dispatch(uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) {
+  if (!recording() || !pipelineFor(true, "dispatch")) return;
+  const auto& limit = device_.limits().maxComputeGroups;
+  if (groupsX > limit[0] || groupsY > limit[1] || groupsZ > limit[2])
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "dispatch: " + str(groupsX) + "x" + str(groupsY) + "x" + str(groupsZ) +
+                    " groups exceed maxComputeWorkGroupCount " + str(limit[0]) + "x" + str(limit[1]) + "x" +
+                    str(limit[2]));
+  recorded_.commands.push_back(cmd::Dispatch{groupsX, groupsY, groupsZ});
+}
+
+// ---- copies -----------------------------------------------------------------------------------------------
+
+void VulkanCommandList::updateBuffer(BufferHandle dst, uint64_t offset, std::span<const std::byte> data) {
+  const char* call = "updateBuffer";
+  if (!recording() || !checkNotInPass(call)) return;
+  const VulkanBuffer* to = use(dst, "buffer", call);
+  if (!to) return;
+  auto name = [&] { return describe("buffer", to->desc.debugName); };
+  if (!hasFlag(to->desc.usage, BufferUsage::CopyDst))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "updateBuffer: " + name() + " lacks CopyDst usage");
+  if (data.empty() || data.size() > kMaxUpdateBufferBytes)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "updateBuffer: " + str(data.size()) + " bytes; 1 to " + str(kMaxUpdateBufferBytes) +
+                    " are allowed (larger data goes through a staging buffer and copyBuffer)");
+  if (offset > to->desc.size || data.size() > to->desc.size - offset)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
+                "updateBuffer: " + str(data.size()) + " bytes at offset " + str(offset) + " do not fit " +
+                    name() + " (" + str(to->desc.size) + " bytes)");
+  std::vector<std::byte>& bytes = recorded_.updates;
+  if (bytes.size() + data.size() > UINT32_MAX)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "updateBuffer: the list holds 4 GiB already");
+  recorded_.commands.push_back(cmd::UpdateBuffer{dst, offset, uint32_t(bytes.size()), uint32_t(data.size())});
+  bytes.insert(bytes.end(), data.begin(), data.end());
+}
+
+void VulkanCommandList::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHandle dst, uint64_t dstOffset,
+                                   uint64_t size) {
+  if (!recording() || !checkNotInPass("copyBuffer")) return;
+  const VulkanBuffer* from = use(src, "source buffer", "copyBuffer");
+  const VulkanBuffer* to = from ? use(dst, "destination buffer", "copyBuffer") : nullptr;
+  if (!to) return;
+  if (!hasFlag(from->desc.usage, BufferUsage::CopySrc) || !hasFlag(to->desc.usage, BufferUsage::CopyDst))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "copyBuffer: the source needs CopySrc and the destination CopyDst usage (" +
+                    describe("buffer", from->desc.debugName) + " to " +
+                    describe("buffer", to->desc.debugName) + ")");
+  auto outside = [size](const VulkanBuffer& b, uint64_t offset) {
+    return offset > b.desc.size || size > b.desc.size - offset;
+  };
+  if (outside(*from, srcOffset) || outside(*to, dstOffset))
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
+                "copyBuffer: " + str(size) + " bytes from offset " + str(srcOffset) + " of " +
+                    str(from->desc.size) + " to offset " + str(dstOffset) + " of " + str(to->desc.size) +
+                    " is out of range");
+  if (src == dst && srcOffset < dstOffset + size && dstOffset < srcOffset + size)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "copyBuffer: source and destination ranges overlap in the same buffer");
+  recorded_.commands.push_back(cmd::CopyBuffer{src, srcOffset, dst, dstOffset, size});
+}
+
+void VulkanCommandList::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, BufferHandle dst,
+                                            uint64_t dstOffset) {
+  const char* call = "copyTextureToBuffer";
+  if (!recording() || !checkNotInPass(call)) return;
+  const VulkanTexture* from = use(src, "texture", call);
+  const VulkanBuffer* to = from ? use(dst, "buffer", call) : nullptr;
+  if (!to) return;
+  if (!hasFlag(from->desc.usage, TextureUsage::CopySrc) || !hasFlag(to->desc.usage, BufferUsage::CopyDst))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "copyTextureToBuffer: the texture needs CopySrc and the buffer CopyDst usage (" +
+                    describe("texture", from->desc.debugName) + " to " +
+                    describe("buffer", to->desc.debugName) + ")");
+  if (mipLevel >= from->desc.mipLevels)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "copyTextureToBuffer: " + describe("texture", from->desc.debugName) + " has no mip level " +
+                    str(mipLevel));
+  const uint64_t bytes = textureLevelBytes(from->desc.format, mipExtent(from->desc.width, mipLevel),
+                                           mipExtent(from->desc.height, mipLevel));
+  if (dstOffset > to->desc.size || bytes > to->desc.size - dstOffset || bytes > uint64_t(INT32_MAX))
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
+                "copyTextureToBuffer: mip " + str(mipLevel) + " of " +
+                    describe("texture", from->desc.debugName) + " takes " + str(bytes) +
+                    " bytes, which do not fit at offset " + str(dstOffset) + " of " +
+                    describe("buffer", to->desc.debugName) + " (" + str(to->desc.size) + " bytes)");
+  recorded_.commands.push_back(cmd::CopyTextureToBuffer{src, mipLevel, dst, dstOffset});
+}
+
+void VulkanCommandList::copyTexture(TextureHandle src, TextureHandle dst) {
+  const char* call = "copyTexture";
+  if (!recording() || !checkNotInPass(call)) return;
+  const VulkanTexture* from = use(src, "source texture", call);
+  const VulkanTexture* to = from ? use(dst, "destination texture", call) : nullptr;
+  if (!to) return;
+  auto names = [&] {
+    return describe("texture", from->desc.debugName) + " to " + describe("texture", to->desc.debugName);
+  };
+  if (src == dst)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "copyTexture: source and destination are one texture");
+  if (!hasFlag(from->desc.usage, TextureUsage::CopySrc) || !hasFlag(to->desc.usage, TextureUsage::CopyDst))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "copyTexture: the source needs CopySrc and the destination CopyDst usage (" + names() + ")");
+  if (from->desc.format != to->desc.format)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdFormatMismatch,
+                "copyTexture: " + names() + ": formats " + formatName(from->desc.format) + " and " +
+                    formatName(to->desc.format) + " differ");
+  if (from->desc.width != to->desc.width || from->desc.height != to->desc.height ||
+      from->desc.mipLevels != to->desc.mipLevels)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
+                "copyTexture: " + names() + ": sizes or mip counts differ (whole textures are copied)");
+  recorded_.commands.push_back(cmd::CopyTexture{src, dst});
+}
+
+// ---- synchronisation and instrumentation ------------------------------------------------------------------
+
+void VulkanCommandList::transition(TextureHandle texture, ResourceState state) {
+  if (!recording() || !use(texture, "texture", "transition")) return;
+  recorded_.commands.push_back(cmd::TransitionTexture{texture, state});
+}
+
+void VulkanCommandList::transition(BufferHandle buffer, ResourceState state) {
+  if (!recording() || !use(buffer, "buffer", "transition")) return;
+  recorded_.commands.push_back(cmd::TransitionBuffer{buffer, state});
+}
+
+void VulkanCommandList::writeTimestamp(QueryPoolHandle pool, uint32_t index) {
+  if (!recording()) return;
+  const VulkanQueryPool* object = use(pool, "timestamp pool", "writeTimestamp");
+  if (!object) return;
+  if (index >= object->count)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdQueryOutOfRange,
+                "writeTimestamp: index " + str(index) + " in a pool of " + str(object->count));
+  recorded_.commands.push_back(cmd::WriteTimestamp{pool, index});
+}
+
+void VulkanCommandList::beginDebugLabel(std::string_view label) {
+  if (!recording()) return;
+  // Two groups stay free: a render pass's own label, and whatever the host pushed around submit.
+  if (labelDepth_ + 3 >= device_.limits().maxDebugGroupDepth)
+    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                "beginDebugLabel: labels nest deeper than the device's label limit");
+  const size_t size = std::min<size_t>(label.size(), device_.limits().maxDebugMessageLength - 1);
+  recorded_.commands.push_back(cmd::BeginDebugLabel{uint32_t(recorded_.labels.size()), uint32_t(size)});
+  recorded_.labels.append(label.substr(0, size));
+  ++labelDepth_;
+}
+
+void VulkanCommandList::endDebugLabel() {
+  if (!recording()) return;
+  if (labelDepth_ == 0 || (pass_ && labelDepth_ == pass_->labelDepth))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
+                pass_ ? "endDebugLabel inside a render pass closes a label opened before the pass"
+                      : "endDebugLabel without beginDebugLabel");
+  --labelDepth_;
+  recorded_.commands.push_back(cmd::EndDebugLabel{});
+}
+
+}  // namespace dermis::rhi::vulkan

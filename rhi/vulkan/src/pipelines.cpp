@@ -1,0 +1,347 @@
+// Pipelines: one descriptor set layout from the pipeline's bindings (binding numbers are unique across types,
+// so they map onto set 0 as the shaders declare them), a pipeline layout without push constants, and a
+// pipeline for dynamic rendering with viewport and scissor as dynamic state.
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include "formats.h"
+#include "vk_device_impl.h"
+#include "vk_util.h"
+
+namespace dermis::rhi::vulkan {
+namespace {
+
+Error invalid(const std::string& name, const std::string& problem) {
+  return makeError(ErrorCode::InvalidArgument, MessageId::PipelineInvalid, name + ": " + problem);
+}
+
+VkDescriptorType descriptorType(BindingType type) {
+  switch (type) {
+    case BindingType::UniformBuffer:
+      return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case BindingType::StorageBuffer:
+      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case BindingType::SampledTexture:
+      return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case BindingType::StorageTexture:
+      return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  }
+  return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+}
+
+VkShaderStageFlags stageFlags(StageFlags stages, bool compute) {
+  // A compute pipeline's bindings are visible to its one stage whatever the description says.
+  if (compute) return VK_SHADER_STAGE_COMPUTE_BIT;
+  VkShaderStageFlags flags = 0;
+  if (hasFlag(stages, StageFlags::Vertex)) flags |= VK_SHADER_STAGE_VERTEX_BIT;
+  if (hasFlag(stages, StageFlags::Fragment)) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
+  return flags ? flags : VkShaderStageFlags(VK_SHADER_STAGE_ALL_GRAPHICS);
+}
+
+uint32_t bindingLimit(const Limits& limits, BindingType type) {
+  switch (type) {
+    case BindingType::UniformBuffer:
+      return limits.maxUniformBindings;
+    case BindingType::StorageBuffer:
+      return limits.maxStorageBindings;
+    case BindingType::SampledTexture:
+      return limits.maxTextureUnits;
+    case BindingType::StorageTexture:
+      return limits.maxImageUnits;
+  }
+  return 0;
+}
+
+Status checkBindings(const std::vector<BindingSlot>& bindings, const Limits& limits,
+                     const std::string& name) {
+  for (size_t i = 0; i < bindings.size(); ++i) {
+    const BindingSlot& slot = bindings[i];
+    for (size_t j = 0; j < i; ++j)
+      if (bindings[j].binding == slot.binding)
+        return makeError(ErrorCode::InvalidArgument, MessageId::PipelineBindingConflict,
+                         name + ": binding " + std::to_string(slot.binding) + " is declared twice (" +
+                             bindingTypeName(bindings[j].type) + " and " + bindingTypeName(slot.type) + ")");
+    const uint32_t limit = bindingLimit(limits, slot.type);
+    if (slot.binding >= limit)
+      return invalid(name, std::string(bindingTypeName(slot.type)) + " binding " +
+                               std::to_string(slot.binding) + " is beyond the device's " +
+                               std::to_string(limit) + " binding points");
+  }
+  return okStatus();
+}
+
+Result<const VulkanShader*> stageShader(VulkanDevice& device, ShaderHandle handle, ShaderStage stage,
+                                        const char* slot, const std::string& name) {
+  DERMIS_ASSIGN_OR_RETURN(const VulkanShader* shader,
+                          findObject(device, handle, "shader", name + " " + slot));
+  if (shader->stage != stage)
+    return makeError(ErrorCode::InvalidArgument, MessageId::ShaderWrongStage,
+                     name + ": " + slot + " is " + shaderStageName(shader->stage) + " shader " +
+                         shader->debugName + ", expected a " + shaderStageName(stage) + " shader");
+  return shader;
+}
+
+Status checkVertexInput(const GraphicsPipelineDesc& desc, const Limits& limits, const std::string& name) {
+  if (desc.vertexBuffers.size() > limits.maxVertexBindings)
+    return invalid(name, std::to_string(desc.vertexBuffers.size()) + " vertex buffers, the device has " +
+                             std::to_string(limits.maxVertexBindings) + " binding slots");
+  for (const VertexBufferLayout& layout : desc.vertexBuffers)
+    if (layout.stride > limits.maxVertexStride)
+      return invalid(
+          name, "vertex stride " + std::to_string(layout.stride) + " exceeds maxVertexInputBindingStride");
+  for (size_t i = 0; i < desc.vertexAttributes.size(); ++i) {
+    const VertexAttribute& a = desc.vertexAttributes[i];
+    const std::string which = "vertex attribute at location " + std::to_string(a.location);
+    if (a.location >= limits.maxVertexAttribs)
+      return invalid(name, which + " is beyond maxVertexInputAttributes");
+    if (a.bufferSlot >= desc.vertexBuffers.size())
+      return invalid(name, which + " reads buffer slot " + std::to_string(a.bufferSlot) + ", but only " +
+                               std::to_string(desc.vertexBuffers.size()) + " vertex buffers are declared");
+    if (a.offset > limits.maxVertexOffset)
+      return invalid(name, which + " has offset " + std::to_string(a.offset) + ", beyond the device's limit");
+    for (size_t j = 0; j < i; ++j)
+      if (desc.vertexAttributes[j].location == a.location) return invalid(name, which + " is declared twice");
+  }
+  return okStatus();
+}
+
+Status checkAttachmentFormats(const GraphicsPipelineDesc& desc, const Limits& limits,
+                              const std::string& name) {
+  if (desc.colorFormats.size() > limits.maxDrawBuffers)
+    return invalid(name, std::to_string(desc.colorFormats.size()) + " colour targets, the device draws to " +
+                             std::to_string(limits.maxDrawBuffers));
+  for (Format format : desc.colorFormats) {
+    const FormatInfo& info = formatInfo(format);
+    if (!info.canRender || info.isDepth)
+      return invalid(name, std::string("colour format ") + info.name + " cannot be rendered to");
+  }
+  if (desc.depthFormat != Format::Undefined && !formatInfo(desc.depthFormat).isDepth)
+    return invalid(name,
+                   std::string("depth format ") + formatName(desc.depthFormat) + " is not a depth format");
+  return okStatus();
+}
+
+VkPipelineColorBlendAttachmentState blendState(BlendMode mode) {
+  VkPipelineColorBlendAttachmentState state{};
+  state.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                         VK_COLOR_COMPONENT_A_BIT;
+  switch (mode) {
+    case BlendMode::Opaque:
+      break;
+    case BlendMode::Additive:
+      state.blendEnable = VK_TRUE;
+      state.srcColorBlendFactor = state.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+      state.srcAlphaBlendFactor = state.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      break;
+    case BlendMode::AlphaBlend:
+      state.blendEnable = VK_TRUE;
+      state.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+      state.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      state.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      state.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      break;
+  }
+  return state;
+}
+
+}  // namespace
+
+// The set layout and pipeline layout every pipeline needs; destroyed again on failure.
+struct LayoutPair {
+  VkDescriptorSetLayout set = VK_NULL_HANDLE;
+  VkPipelineLayout pipeline = VK_NULL_HANDLE;
+};
+
+static Result<LayoutPair> createLayouts(VkDevice device, const VkAllocationCallbacks* allocator,
+                                        const std::vector<BindingSlot>& bindings, bool compute,
+                                        const std::string& name) {
+  std::vector<VkDescriptorSetLayoutBinding> entries;
+  for (const BindingSlot& slot : bindings)
+    entries.push_back(
+        {slot.binding, descriptorType(slot.type), 1, stageFlags(slot.stages, compute), nullptr});
+  VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  setInfo.bindingCount = uint32_t(entries.size());
+  setInfo.pBindings = entries.data();
+  LayoutPair layouts;
+  DERMIS_TRY(check(vkCreateDescriptorSetLayout(device, &setInfo, allocator, &layouts.set),
+                   "vkCreateDescriptorSetLayout for " + name));
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = &layouts.set;
+  if (Status s = check(vkCreatePipelineLayout(device, &layoutInfo, allocator, &layouts.pipeline),
+                       "vkCreatePipelineLayout for " + name);
+      !s) {
+    vkDestroyDescriptorSetLayout(device, layouts.set, allocator);
+    return s.error();
+  }
+  return layouts;
+}
+
+Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
+  DERMIS_TRY(checkLost());
+  const std::string label = describe("pipeline", desc.debugName);
+  const std::string name = "createGraphicsPipeline " + label;
+  DERMIS_ASSIGN_OR_RETURN(const VulkanShader* vertex,
+                          stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
+  // A null fragment shader makes a depth-only pipeline (shadow maps).
+  const VulkanShader* fragment = nullptr;
+  if (!desc.fragmentShader.isNull()) {
+    DERMIS_ASSIGN_OR_RETURN(
+        fragment, stageShader(*this, desc.fragmentShader, ShaderStage::Fragment, "fragmentShader", name));
+  }
+  DERMIS_TRY(checkBindings(desc.bindings, limits_, name));
+  DERMIS_TRY(checkVertexInput(desc, limits_, name));
+  DERMIS_TRY(checkAttachmentFormats(desc, limits_, name));
+  DERMIS_ASSIGN_OR_RETURN(LayoutPair layouts,
+                          createLayouts(device_, allocator_, desc.bindings, false, label));
+
+  std::vector<VkPipelineShaderStageCreateInfo> stages;
+  stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                    VK_SHADER_STAGE_VERTEX_BIT, vertex->module, "main", nullptr});
+  if (fragment)
+    stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                      VK_SHADER_STAGE_FRAGMENT_BIT, fragment->module, "main", nullptr});
+
+  std::vector<VkVertexInputBindingDescription> vertexBindings;
+  for (size_t slot = 0; slot < desc.vertexBuffers.size(); ++slot)
+    vertexBindings.push_back(
+        {uint32_t(slot), desc.vertexBuffers[slot].stride,
+         desc.vertexBuffers[slot].perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  for (const VertexAttribute& a : desc.vertexAttributes)
+    attributes.push_back({a.location, a.bufferSlot, vkVertexFormat(a.format), a.offset});
+  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertexInput.vertexBindingDescriptionCount = uint32_t(vertexBindings.size());
+  vertexInput.pVertexBindingDescriptions = vertexBindings.data();
+  vertexInput.vertexAttributeDescriptionCount = uint32_t(attributes.size());
+  vertexInput.pVertexAttributeDescriptions = attributes.data();
+
+  VkPipelineInputAssemblyStateCreateInfo assembly{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = desc.topology == Topology::Lines    ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
+                      : desc.topology == Topology::Points ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                                                          : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  // The plugin negates clip y on top-left-origin devices (DeviceInfo::originTopLeft), so a triangle keeps the
+  // winding GL gives it and FrontFace maps straight through.
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.raster.cull == CullMode::None   ? VK_CULL_MODE_NONE
+                    : desc.raster.cull == CullMode::Back ? VK_CULL_MODE_BACK_BIT
+                                                         : VK_CULL_MODE_FRONT_BIT;
+  raster.frontFace = desc.raster.frontFace == FrontFace::CounterClockwise ? VK_FRONT_FACE_COUNTER_CLOCKWISE
+                                                                          : VK_FRONT_FACE_CLOCKWISE;
+  raster.depthBiasEnable = desc.raster.depthBiasConstant != 0.0f || desc.raster.depthBiasSlope != 0.0f;
+  raster.depthBiasConstantFactor = desc.raster.depthBiasConstant;
+  raster.depthBiasSlopeFactor = desc.raster.depthBiasSlope;
+  raster.lineWidth = 1.0f;
+
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  // As in GL: a depth write without a test is an ALWAYS test.
+  depth.depthTestEnable = desc.depth.test || desc.depth.write;
+  depth.depthWriteEnable = desc.depth.write;
+  depth.depthCompareOp = desc.depth.test ? vkCompareOp(desc.depth.compare) : VK_COMPARE_OP_ALWAYS;
+
+  std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size(), blendState(desc.blend));
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = uint32_t(blends.size());
+  blend.pAttachments = blends.data();
+
+  const std::array<VkDynamicState, 2> dynamicStates = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = uint32_t(dynamicStates.size());
+  dynamic.pDynamicStates = dynamicStates.data();
+
+  std::vector<VkFormat> colorFormats;
+  for (Format format : desc.colorFormats) colorFormats.push_back(vkFormat(format));
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = uint32_t(colorFormats.size());
+  rendering.pColorAttachmentFormats = colorFormats.data();
+  rendering.depthAttachmentFormat = vkFormat(desc.depthFormat);
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  info.stageCount = uint32_t(stages.size());
+  info.pStages = stages.data();
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamic;
+  info.layout = layouts.pipeline;
+
+  VulkanPipeline pipeline;
+  const VkResult result =
+      vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &info, allocator_, &pipeline.pipeline);
+  if (Status s = noteLoss(check(result, "vkCreateGraphicsPipelines for " + label)); !s) {
+    vkDestroyPipelineLayout(device_, layouts.pipeline, allocator_);
+    vkDestroyDescriptorSetLayout(device_, layouts.set, allocator_);
+    return s.error();
+  }
+  debug_.name(device_, VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline.pipeline), desc.debugName);
+  pipeline.layout = layouts.pipeline;
+  pipeline.setLayout = layouts.set;
+  pipeline.vertexBuffers = desc.vertexBuffers;
+  pipeline.colorFormats = desc.colorFormats;
+  pipeline.depthFormat = desc.depthFormat;
+  pipeline.bindings = desc.bindings;
+  pipeline.debugName = desc.debugName;
+  return pipelines_.insert(std::move(pipeline));
+}
+
+Result<PipelineHandle> VulkanDevice::createComputePipeline(const ComputePipelineDesc& desc) {
+  DERMIS_TRY(checkLost());
+  const std::string label = describe("pipeline", desc.debugName);
+  const std::string name = "createComputePipeline " + label;
+  DERMIS_ASSIGN_OR_RETURN(
+      const VulkanShader* compute,
+      stageShader(*this, desc.computeShader, ShaderStage::Compute, "computeShader", name));
+  DERMIS_TRY(checkBindings(desc.bindings, limits_, name));
+  DERMIS_ASSIGN_OR_RETURN(LayoutPair layouts, createLayouts(device_, allocator_, desc.bindings, true, label));
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                nullptr,
+                0,
+                VK_SHADER_STAGE_COMPUTE_BIT,
+                compute->module,
+                "main",
+                nullptr};
+  info.layout = layouts.pipeline;
+  VulkanPipeline pipeline;
+  pipeline.compute = true;
+  const VkResult result =
+      vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, allocator_, &pipeline.pipeline);
+  if (Status s = noteLoss(check(result, "vkCreateComputePipelines for " + label)); !s) {
+    vkDestroyPipelineLayout(device_, layouts.pipeline, allocator_);
+    vkDestroyDescriptorSetLayout(device_, layouts.set, allocator_);
+    return s.error();
+  }
+  debug_.name(device_, VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline.pipeline), desc.debugName);
+  pipeline.layout = layouts.pipeline;
+  pipeline.setLayout = layouts.set;
+  pipeline.bindings = desc.bindings;
+  pipeline.debugName = desc.debugName;
+  return pipelines_.insert(std::move(pipeline));
+}
+
+void VulkanDevice::destroy(PipelineHandle handle) {
+  if (handle.isNull()) return;
+  VulkanPipeline pipeline;
+  if (!pipelines_.erase(handle, &pipeline)) return reportStale("pipeline", pipelines_.wasIssued(handle));
+  deferDestroy([device = device_, allocator = allocator_, p = pipeline] {
+    vkDestroyPipeline(device, p.pipeline, allocator);
+    vkDestroyPipelineLayout(device, p.layout, allocator);
+    vkDestroyDescriptorSetLayout(device, p.setLayout, allocator);
+  });
+}
+
+}  // namespace dermis::rhi::vulkan

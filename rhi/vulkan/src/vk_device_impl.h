@@ -1,0 +1,229 @@
+// The Vulkan device behind dermis::rhi::vulkan::createDevice and adoptDevice. Private to the backend: command
+// lists and the executor reach the device's objects and limits through the accessors at the bottom.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "debug_utils.h"
+#include "dermis/rhi/detail/handle_pool.h"
+#include "dermis/rhi/vulkan/vulkan_device.h"
+#include "submissions.h"
+
+namespace dermis::rhi::vulkan {
+
+// What the device can do, queried once so recording validates without touching Vulkan. Field names match
+// the GL backend's, so both record with the same checks.
+struct Limits {
+  uint32_t maxTextureSize = 0;
+  uint32_t maxDrawBuffers = 0;
+  uint32_t maxVertexAttribs = 0;
+  uint32_t maxVertexBindings = 0;
+  uint32_t maxVertexStride = 0;
+  uint32_t maxVertexOffset = 0;
+  uint32_t maxTextureUnits = 0;
+  uint32_t maxImageUnits = 0;
+  uint32_t maxUniformBindings = 0;
+  uint32_t maxStorageBindings = 0;
+  uint32_t uniformAlignment = 0;
+  uint32_t storageAlignment = 0;
+  uint32_t maxComputeInvocations = 0;
+  std::array<uint32_t, 3> maxComputeGroups{};
+  float maxAnisotropy = 0.0f;  // 0 without the samplerAnisotropy feature
+  uint32_t maxDebugMessageLength = 0;
+  uint32_t maxDebugGroupDepth = 0;
+  float timestampPeriod = 1.0f;  // nanoseconds per tick
+  uint64_t nonCoherentAtomSize = 1;
+};
+
+// Resources remember their description for validation and the state the executor last moved them to, which
+// is the source of the next barrier.
+struct VulkanBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  void* mapped = nullptr;  // Readback buffers stay mapped
+  bool coherent = true;
+  BufferDesc desc;
+  ResourceState state = ResourceState::Undefined;
+};
+
+struct VulkanTexture {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;  // null for host images (importImage)
+  VkImageView view = VK_NULL_HANDLE;       // every mip level: sampling
+  std::vector<VkImageView> mipViews;       // one level each: attachments and storage images
+  TextureDesc desc;
+  ResourceState state = ResourceState::Undefined;
+  // A host image whose layout matches no RHI state (e.g. PRESENT_SRC_KHR): the next barrier starts there.
+  VkImageLayout hostLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  bool imported = false;
+};
+
+struct VulkanSampler {
+  VkSampler sampler = VK_NULL_HANDLE;
+};
+
+struct VulkanShader {
+  VkShaderModule module = VK_NULL_HANDLE;
+  ShaderStage stage = ShaderStage::Vertex;
+  std::string debugName;
+};
+
+struct VulkanPipeline {
+  bool compute = false;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  std::vector<VertexBufferLayout> vertexBuffers;
+  std::vector<Format> colorFormats;
+  Format depthFormat = Format::Undefined;
+  std::vector<BindingSlot> bindings;
+  std::string debugName;
+};
+
+struct VulkanQueryPool {
+  VkQueryPool pool = VK_NULL_HANDLE;
+  uint32_t count = 0;
+  std::vector<uint8_t> written;  // set when a submitted list wrote the query
+};
+
+class VulkanCommandList;
+
+class VulkanDevice final : public Device {
+ public:
+  VulkanDevice(LogCallback log);
+  ~VulkanDevice() override;
+
+  // Own mode: creates the instance and device. Adopted mode: wraps the host's.
+  Status createOwn(const VulkanDeviceDesc& desc);
+  Status adopt(const VulkanHostDevice& host);
+
+  const DeviceInfo& info() const override { return info_; }
+
+  Result<BufferHandle> createBuffer(const BufferDesc& desc, std::span<const std::byte> initialData) override;
+  Result<TextureHandle> createTexture(const TextureDesc& desc) override;
+  Result<SamplerHandle> createSampler(const SamplerDesc& desc) override;
+  Result<ShaderHandle> createShader(const ShaderDesc& desc) override;
+  Result<PipelineHandle> createGraphicsPipeline(const GraphicsPipelineDesc& desc) override;
+  Result<PipelineHandle> createComputePipeline(const ComputePipelineDesc& desc) override;
+  Result<QueryPoolHandle> createTimestampPool(uint32_t count) override;
+
+  void destroy(BufferHandle handle) override;
+  void destroy(TextureHandle handle) override;
+  void destroy(SamplerHandle handle) override;
+  void destroy(ShaderHandle handle) override;
+  void destroy(PipelineHandle handle) override;
+  void destroy(QueryPoolHandle handle) override;
+
+  Status writeBuffer(BufferHandle buffer, uint64_t offset, std::span<const std::byte> data) override;
+  Status writeTexture(TextureHandle texture, uint32_t mipLevel, std::span<const std::byte> data) override;
+
+  Result<std::unique_ptr<CommandList>> createCommandList() override;
+  Status submit(CommandList& list) override;
+  Status waitIdle() override;
+
+  Status readBuffer(BufferHandle buffer, uint64_t offset, std::span<std::byte> out) override;
+  Result<std::vector<uint64_t>> readTimestamps(QueryPoolHandle pool, uint32_t first, uint32_t count) override;
+
+  void setLogCallback(LogCallback callback) override { log_ = std::move(callback); }
+
+  // -- host recording (vulkan_device.h) --
+  Result<uint64_t> recordInto(CommandList& list, VkCommandBuffer commandBuffer);
+  void releaseRecorded(uint64_t serial);
+  Result<TextureHandle> importImage(const HostImage& image);
+
+  // -- backend internals --
+  VkDevice vk() const { return device_; }
+  const Limits& limits() const { return limits_; }
+  const DebugUtils& debugUtils() const { return debug_; }
+  uint32_t validationMessages() const { return debug_.messageCount(); }
+  void log(LogLevel level, MessageId id, std::string_view text) const { emitLog(log_, level, id, text); }
+  const VkAllocationCallbacks* allocator() const { return allocator_; }
+
+  // Null for null or stale handles.
+  VulkanBuffer* object(BufferHandle h) { return buffers_.get(h); }
+  VulkanTexture* object(TextureHandle h) { return textures_.get(h); }
+  VulkanSampler* object(SamplerHandle h) { return samplers_.get(h); }
+  VulkanShader* object(ShaderHandle h) { return shaders_.get(h); }
+  VulkanPipeline* object(PipelineHandle h) { return pipelines_.get(h); }
+  VulkanQueryPool* object(QueryPoolHandle h) { return queryPools_.get(h); }
+  const VulkanTexture* object(TextureHandle h) const { return textures_.get(h); }
+
+  // Device memory of a type with `required` properties (and `preferred` ones when some type has them).
+  Result<VkDeviceMemory> allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags required,
+                                  VkMemoryPropertyFlags preferred, const std::string& what,
+                                  bool* coherent = nullptr);
+  // A host-visible, coherent buffer of `size` bytes, mapped (staging uploads, transient uniform memory).
+  Result<HostBuffer> createHostBuffer(uint64_t size, VkBufferUsageFlags usage, const std::string& what);
+  void destroyHostBuffer(HostBuffer& buffer);
+
+ private:
+  Status initialiseCommon();
+  Status checkLost() const;
+  // Marks the device lost when `status` reports it; returns `status`.
+  Status noteLoss(Status status);
+  void reportStale(const char* kind, bool wasIssued) const;
+  // Validates a submitted or host-recorded list: same device, sealed without error, every handle alive.
+  Result<const struct RecordedList*> prepareList(CommandList& list, const char* call);
+  // Runs `record` in a one-shot command buffer on the queue and waits for it (load-time transfers).
+  Status runOneShot(const std::string& what, const std::function<void(VkCommandBuffer)>& record);
+  Result<VkImageView> createView(VkImage image, Format format, uint32_t baseMip, uint32_t mipCount,
+                                 const std::string& name);
+  // Finished submissions free their transient memory; destroyed objects they used go with them.
+  Status retireFinished(bool wait);
+  void retire(Submission& submission);
+  // Vulkan objects a destroy() released, freed once every submission recorded before it has finished.
+  void deferDestroy(std::function<void()> destroyer);
+  void freeGarbage(uint64_t completedSerial);
+  void destroyAll();
+
+  LogCallback log_;
+  DeviceInfo info_;
+  Limits limits_;
+  DebugUtils debug_;
+  bool lost_ = false;
+  bool ownsDevice_ = false;
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queueFamily_ = 0;
+  const VkAllocationCallbacks* allocator_ = nullptr;
+  VkPhysicalDeviceMemoryProperties memory_{};
+  VkCommandPool commandPool_ = VK_NULL_HANDLE;
+
+  detail::HandlePool<BufferHandle, VulkanBuffer> buffers_;
+  detail::HandlePool<TextureHandle, VulkanTexture> textures_;
+  detail::HandlePool<SamplerHandle, VulkanSampler> samplers_;
+  detail::HandlePool<ShaderHandle, VulkanShader> shaders_;
+  detail::HandlePool<PipelineHandle, VulkanPipeline> pipelines_;
+  detail::HandlePool<QueryPoolHandle, VulkanQueryPool> queryPools_;
+
+  uint64_t nextSerial_ = 1;         // serial of the next submit or recordInto
+  std::deque<Submission> pending_;  // in serial order
+  struct Garbage {
+    uint64_t serial;  // free once every submission up to this serial has finished
+    std::function<void()> destroy;
+  };
+  std::vector<Garbage> garbage_;
+};
+
+// The live object behind a handle, or HandleNull/HandleStale naming the call and the kind of object.
+template <class HandleT>
+auto findObject(VulkanDevice& device, HandleT handle, const char* kind, std::string_view call)
+    -> Result<decltype(device.object(handle))> {
+  if (auto* object = device.object(handle)) return object;
+  return makeError(ErrorCode::InvalidHandle, handle.isNull() ? MessageId::HandleNull : MessageId::HandleStale,
+                   std::string(call) + ": " + (handle.isNull() ? "null " : "stale ") + kind + " handle");
+}
+
+}  // namespace dermis::rhi::vulkan
