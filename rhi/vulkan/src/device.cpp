@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "barriers.h"
+#include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"
 
@@ -164,6 +165,7 @@ Status VulkanDevice::createOwn(const VulkanDeviceDesc& desc) {
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
   DERMIS_TRY(check(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_), "vkCreateDevice"));
+  enabled_ = want.features;
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
   return initialiseCommon();
 }
@@ -183,6 +185,7 @@ Status VulkanDevice::adopt(const VulkanHostDevice& host) {
   queue_ = host.queue;
   queueFamily_ = host.queueFamily;
   allocator_ = host.allocator;
+  enabled_ = host.enabledFeatures;
   if (host.debugUtils) debug_.load(instance_);
   return initialiseCommon();
 }
@@ -190,8 +193,7 @@ Status VulkanDevice::adopt(const VulkanHostDevice& host) {
 Status VulkanDevice::initialiseCommon() {
   VkPhysicalDeviceProperties properties;
   vkGetPhysicalDeviceProperties(physical_, &properties);
-  VkPhysicalDeviceFeatures features;
-  vkGetPhysicalDeviceFeatures(physical_, &features);
+  const VkPhysicalDeviceFeatures& features = enabled_;
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
   const VkPhysicalDeviceLimits& l = properties.limits;
   limits_.maxTextureSize = l.maxImageDimension2D;
@@ -354,6 +356,38 @@ Status setCurrentLayout(Device& device, TextureHandle texture, VkImageLayout lay
   object->state = stateOfLayout(layout);
   object->hostLayout = object->state == ResourceState::Undefined ? layout : VK_IMAGE_LAYOUT_UNDEFINED;
   return okStatus();
+}
+
+Status releaseToLayout(Device& device, TextureHandle texture, VkCommandBuffer commandBuffer,
+                       VkImageLayout layout) {
+  auto* vk = dynamic_cast<VulkanDevice*>(&device);
+  VulkanTexture* object = vk ? vk->object(texture) : nullptr;
+  if (!object)
+    return makeError(ErrorCode::InvalidHandle, MessageId::HandleStale,
+                     "releaseToLayout: not a live texture of a Vulkan device");
+  if (!commandBuffer)
+    return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+                     "releaseToLayout: no command buffer");
+  const VkImageLayout from = object->state == ResourceState::Undefined
+                                 ? object->hostLayout
+                                 : stateUse(object->state, formatInfo(object->desc.format).isDepth).layout;
+  if (from != layout) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+    barrier.oldLayout = from;
+    barrier.newLayout = layout;
+    barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = object->image;
+    barrier.subresourceRange = {aspectOf(object->desc.format), 0, object->desc.mipLevels, 0, 1};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(commandBuffer, &dependency);
+  }
+  return setCurrentLayout(device, texture, layout);
 }
 
 }  // namespace dermis::rhi::vulkan

@@ -210,7 +210,9 @@ Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipeli
          desc.vertexBuffers[slot].perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
   std::vector<VkVertexInputAttributeDescription> attributes;
   for (const VertexAttribute& a : desc.vertexAttributes)
-    attributes.push_back({a.location, a.bufferSlot, vkVertexFormat(a.format), a.offset});
+    if (std::find(vertex->inputLocations.begin(), vertex->inputLocations.end(), a.location) !=
+        vertex->inputLocations.end())
+      attributes.push_back({a.location, a.bufferSlot, vkVertexFormat(a.format), a.offset});
   VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertexInput.vertexBindingDescriptionCount = uint32_t(vertexBindings.size());
   vertexInput.pVertexBindingDescriptions = vertexBindings.data();

@@ -1,11 +1,35 @@
 // Shaders: SPIR-V modules. Vulkan compiles no GLSL at run time; the shaders of Dermis carry SPIR-V built with
 // glslangValidator (shaders/variants.json lists the define combinations built).
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "vk_device_impl.h"
 #include "vk_util.h"
 
 namespace dermis::rhi::vulkan {
+namespace {
+
+// The Location of every Input variable of a SPIR-V module (built-ins carry no Location).
+std::vector<uint32_t> inputLocations(const std::vector<uint32_t>& words) {
+  constexpr uint32_t kOpDecorate = 71, kOpVariable = 59, kDecorationLocation = 30, kStorageInput = 1;
+  std::unordered_map<uint32_t, uint32_t> locations;  // id -> location
+  std::vector<uint32_t> inputs;                      // ids of Input variables
+  for (size_t i = 5; i < words.size();) {
+    const uint32_t count = words[i] >> 16, opcode = words[i] & 0xFFFF;
+    if (count == 0 || i + count > words.size()) break;
+    if (opcode == kOpDecorate && count >= 4 && words[i + 2] == kDecorationLocation)
+      locations[words[i + 1]] = words[i + 3];
+    if (opcode == kOpVariable && count >= 4 && words[i + 3] == kStorageInput) inputs.push_back(words[i + 2]);
+    i += count;
+  }
+  std::vector<uint32_t> result;
+  for (uint32_t id : inputs)
+    if (auto it = locations.find(id); it != locations.end()) result.push_back(it->second);
+  return result;
+}
+
+}  // namespace
 
 Result<ShaderHandle> VulkanDevice::createShader(const ShaderDesc& desc) {
   DERMIS_TRY(checkLost());
@@ -24,7 +48,8 @@ Result<ShaderHandle> VulkanDevice::createShader(const ShaderDesc& desc) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = desc.spirv.size() * sizeof(uint32_t);
   info.pCode = desc.spirv.data();
-  VulkanShader shader{VK_NULL_HANDLE, desc.stage, name};
+  VulkanShader shader{VK_NULL_HANDLE, desc.stage, name, {}};
+  if (desc.stage == ShaderStage::Vertex) shader.inputLocations = inputLocations(desc.spirv);
   DERMIS_TRY(noteLoss(check(vkCreateShaderModule(device_, &info, allocator_, &shader.module),
                             "vkCreateShaderModule for " + what)));
   debug_.name(device_, VK_OBJECT_TYPE_SHADER_MODULE, uint64_t(shader.module), name);

@@ -75,6 +75,9 @@ struct VulkanShader {
   VkShaderModule module = VK_NULL_HANDLE;
   ShaderStage stage = ShaderStage::Vertex;
   std::string debugName;
+  // Vertex shaders: the input locations the SPIR-V declares. Pipelines pass only those attributes, so a
+  // vertex layout shared by several pipelines does not feed a shader inputs it never reads.
+  std::vector<uint32_t> inputLocations;
 };
 
 struct VulkanPipeline {
@@ -199,6 +202,7 @@ class VulkanDevice final : public Device {
   uint32_t queueFamily_ = 0;
   const VkAllocationCallbacks* allocator_ = nullptr;
   VkPhysicalDeviceMemoryProperties memory_{};
+  VkPhysicalDeviceFeatures enabled_{};  // what the device was created with
   VkCommandPool commandPool_ = VK_NULL_HANDLE;
 
   detail::HandlePool<BufferHandle, VulkanBuffer> buffers_;

@@ -45,6 +45,9 @@ struct VulkanHostDevice {
   uint32_t apiVersion = VK_API_VERSION_1_3;
   const VkAllocationCallbacks* allocator = nullptr;  // null: the driver's; must outlive the Dermis device
   bool debugUtils = false;  // VK_EXT_debug_utils is enabled on the instance: labels and object names
+  // The core features the host enabled on the device: Dermis uses samplerAnisotropy and textureCompressionBC
+  // (BC5 normal maps) only when they are on.
+  VkPhysicalDeviceFeatures enabledFeatures{};
   LogCallback log;
 };
 
@@ -77,6 +80,12 @@ Result<TextureHandle> importImage(Device& device, const HostImage& image);
 Result<VkImageLayout> currentLayout(const Device& device, TextureHandle texture);
 // Tells the device that the host moved an image to `layout` between Dermis's lists.
 Status setCurrentLayout(Device& device, TextureHandle texture, VkImageLayout layout);
+
+// Records into `commandBuffer` a barrier that moves `texture` from the layout the device tracks to `layout`
+// (any layout, PRESENT_SRC_KHR included), waiting for all earlier work on it, and tracks the new layout.
+// Hosts use it to take their images back after Dermis's commands.
+Status releaseToLayout(Device& device, TextureHandle texture, VkCommandBuffer commandBuffer,
+                       VkImageLayout layout);
 
 // The VkImage behind `texture` (VK_NULL_HANDLE for other backends or stale handles), for hosts that blit or
 // sample a device texture themselves; see currentLayout() for its layout.
