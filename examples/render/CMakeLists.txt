@@ -4,3 +4,7 @@ dermis_set_warnings(dermis-render)
 # --stats times the GPU skinning and stencil passes directly, through the core's internal headers.
 target_include_directories(dermis-render PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dermis-render PRIVATE dermis::shaders)
+if(DERMIS_WITH_VULKAN)
+  target_link_libraries(dermis-render PRIVATE dermis::rhi_vulkan)
+  target_compile_definitions(dermis-render PRIVATE DERMIS_HAS_VULKAN)
+endif()

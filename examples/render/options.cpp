@@ -14,7 +14,9 @@ using cli::parseUnsigned;
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
-         "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
+         "                     [--backend gl|vulkan]\n"
+         "  Renders a scene headless and writes the final image.\n"
+         "  --backend API      gl (OpenGL 4.5 through EGL, the default) or vulkan (Vulkan 1.3)\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
          "dermis-default.png\n"
          "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
@@ -46,6 +48,11 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.scene, value());
     } else if (arg == "--material") {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
+    } else if (arg == "--backend") {
+      DERMIS_ASSIGN_OR_RETURN(std::string backend, value());
+      if (backend != "gl" && backend != "vulkan")
+        return optionError("--backend '" + backend + "' is neither gl nor vulkan");
+      options.vulkan = backend == "vulkan";
     } else if (arg == "--stats") {
       options.stats = true;
     } else if (arg == "--flip-uv") {

@@ -21,6 +21,7 @@ struct Options {
   std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
   uint32_t lightTexture = 1024;  // light-texture texels per side
   bool stats = false;            // print mesh sizes per level and skin + refine timings instead of rendering
+  bool vulkan = false;           // --backend vulkan: Vulkan (own instance and device) instead of OpenGL/EGL
   bool help = false;
 };
 

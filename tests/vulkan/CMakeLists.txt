@@ -23,3 +23,10 @@ dermis_add_test(dermis_vulkan_parity_tests LABEL vulkan
 dermis_add_test(dermis_vulkan_host_tests LABEL vulkan
   SOURCES vulkan_test_support.cpp host_test.cpp
   LIBRARIES dermis::vulkan_host dermis_vulkan_test_shaders)
+
+# The foreign Vulkan host example runs with validation (any message fails it) and writes its PNG.
+if(TARGET dermis-foreign-vulkan)
+  add_test(NAME dermis_foreign_vulkan_example
+           COMMAND dermis-foreign-vulkan --validate --size 128 --out "${CMAKE_CURRENT_BINARY_DIR}/../output/foreign-vulkan.png")
+  set_tests_properties(dermis_foreign_vulkan_example PROPERTIES LABELS vulkan)
+endif()
