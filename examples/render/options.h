@@ -24,6 +24,7 @@ struct Options {
   bool explain = false;          // print the frame plan (passes, resources, shader variants) before rendering
   bool shadows = true;           // RenderSettings::shadows
   bool blur = true;              // RenderSettings::blur (off: direct lighting in the final pass)
+  bool vulkan = false;           // --backend vulkan: Vulkan (own instance and device) instead of OpenGL/EGL
   bool help = false;
 };
 
