@@ -10,6 +10,7 @@ add_library(dermis_rhi_gl STATIC
   src/formats.cpp
   src/framebuffers.cpp
   src/gl_util.cpp
+  src/host_state.cpp
   src/loader.cpp
   src/pipelines.cpp
   src/queries.cpp

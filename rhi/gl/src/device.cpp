@@ -21,6 +21,22 @@ uint32_t debugErrorCount(const Device& device) {
   return glDevice ? glDevice->debugErrors() : 0;
 }
 
+Result<TextureHandle> importTexture(Device& device, uint32_t glTexture, const TextureDesc& desc) {
+  auto* glDevice = dynamic_cast<GlDevice*>(&device);
+  if (!glDevice)
+    return makeError(ErrorCode::InvalidArgument, MessageId::GlImportWrongDevice,
+                     "importTexture: the device is not an OpenGL device");
+  return glDevice->importTexture(glTexture, desc);
+}
+
+Status resetStateCache(Device& device) {
+  auto* glDevice = dynamic_cast<GlDevice*>(&device);
+  if (!glDevice)
+    return makeError(ErrorCode::InvalidArgument, MessageId::GlImportWrongDevice,
+                     "resetStateCache: the device is not an OpenGL device");
+  return glDevice->resetStateCache();
+}
+
 uint32_t nativeTexture(const Device& device, TextureHandle texture) {
   const auto* glDevice = dynamic_cast<const GlDevice*>(&device);
   const GlTexture* object = glDevice ? glDevice->object(texture) : nullptr;
@@ -123,7 +139,9 @@ Status GlDevice::waitIdle() {
 
 void GlDevice::deleteAll() {
   buffers_.forEach([&](BufferHandle, GlBuffer& b) { gl_.DeleteBuffers(1, &b.name); });
-  textures_.forEach([&](TextureHandle, GlTexture& t) { gl_.DeleteTextures(1, &t.name); });
+  textures_.forEach([&](TextureHandle, GlTexture& t) {
+    if (!t.imported) gl_.DeleteTextures(1, &t.name);
+  });
   samplers_.forEach([&](SamplerHandle, GlSampler& s) { gl_.DeleteSamplers(1, &s.name); });
   shaders_.forEach([&](ShaderHandle, GlShader& s) { gl_.DeleteShader(s.name); });
   pipelines_.forEach([&](PipelineHandle, GlPipeline& p) {

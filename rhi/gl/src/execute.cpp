@@ -9,45 +9,19 @@
 #include "formats.h"
 #include "gl_device_impl.h"
 #include "gl_util.h"
+#include "host_state.h"
 
 namespace dermis::rhi::gl {
 namespace {
 
-// The context state a host most likely relies on and that submit changes: clip control, sRGB framebuffer
-// writes and the draw framebuffer. Saved when submit starts, restored when it ends.
-class HostStateScope {
- public:
-  explicit HostStateScope(const GladGLContext& gl) : gl_(gl) {
-    gl_.GetIntegerv(GL_CLIP_ORIGIN, &clipOrigin_);
-    gl_.GetIntegerv(GL_CLIP_DEPTH_MODE, &clipDepthMode_);
-    gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer_);
-    framebufferSrgb_ = gl_.IsEnabled(GL_FRAMEBUFFER_SRGB);
-  }
-  ~HostStateScope() {
-    gl_.ClipControl(GLenum(clipOrigin_), GLenum(clipDepthMode_));
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer_));
-    if (framebufferSrgb_)
-      gl_.Enable(GL_FRAMEBUFFER_SRGB);
-    else
-      gl_.Disable(GL_FRAMEBUFFER_SRGB);
-  }
-  HostStateScope(const HostStateScope&) = delete;
-  HostStateScope& operator=(const HostStateScope&) = delete;
-
- private:
-  const GladGLContext& gl_;
-  GLint clipOrigin_ = GL_LOWER_LEFT;
-  GLint clipDepthMode_ = GL_NEGATIVE_ONE_TO_ONE;
-  GLint drawFramebuffer_ = 0;
-  bool framebufferSrgb_ = false;
-};
-
 class Executor {
  public:
-  Executor(GlDevice& device, const RecordedList& list) : device_(device), gl_(device.gl()), list_(list) {}
+  Executor(GlDevice& device, const RecordedList& list)
+      : device_(device), gl_(device.gl()), list_(list), drawBuffers_(device.limits().maxDrawBuffers) {}
 
   Status run() {
-    HostStateScope host(gl_);
+    // Everything below may change is the host's again when run() returns.
+    HostStateScope host(gl_, device_.limits().maxDrawBuffers, TouchedBindings::of(list_));
     // The RHI's clip space is [0, 1] depth (DeviceInfo::depthZeroToOne) with GL's bottom-left origin.
     gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     resetState();
@@ -66,13 +40,17 @@ class Executor {
   }
 
  private:
-  // State that the pipelines never set but a host may have changed.
+  // State that the pipelines never set but a host may have changed. Blend and colour-mask state is set per
+  // draw buffer only for the indices a render pass can attach (the host state scope saves exactly those).
   void resetState() {
-    for (GLenum cap : {GL_STENCIL_TEST, GL_RASTERIZER_DISCARD, GL_COLOR_LOGIC_OP, GL_PRIMITIVE_RESTART,
-                       GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_DEPTH_CLAMP})
+    for (GLenum cap :
+         {GL_STENCIL_TEST, GL_RASTERIZER_DISCARD, GL_COLOR_LOGIC_OP, GL_PRIMITIVE_RESTART,
+          GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_COVERAGE, GL_SAMPLE_MASK,
+          GL_DEPTH_CLAMP, GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE1, GL_CLIP_DISTANCE2, GL_CLIP_DISTANCE3,
+          GL_CLIP_DISTANCE4, GL_CLIP_DISTANCE5, GL_CLIP_DISTANCE6, GL_CLIP_DISTANCE7})
       gl_.Disable(cap);
     gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    for (GLuint i = 0; i < drawBuffers_; ++i) gl_.ColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
 
   void pushGroup(const char* text, size_t length) {
@@ -119,10 +97,11 @@ class Executor {
     else
       gl_.Disable(GL_FRAMEBUFFER_SRGB);
 
-    gl_.Viewport(0, 0, GLsizei(width), GLsizei(height));
-    gl_.DepthRangef(0.0f, 1.0f);
-    gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(0, 0, GLsizei(width), GLsizei(height));
+    // Viewport and scissor 0 only: the shaders never select another, and the host's others stay untouched.
+    gl_.ViewportIndexedf(0, 0.0f, 0.0f, float(width), float(height));
+    gl_.DepthRangeIndexed(0, 0.0, 1.0);
+    gl_.Enablei(GL_SCISSOR_TEST, 0);
+    gl_.ScissorIndexed(0, 0, 0, GLsizei(width), GLsizei(height));
 
     // Clears obey the depth write mask; the bound pipeline's mask is put back below.
     gl_.DepthMask(GL_TRUE);
@@ -163,12 +142,12 @@ class Executor {
   Status execute(const cmd::SetViewport& c) {
     const Viewport& v = c.viewport;
     gl_.ViewportIndexedf(0, v.x, v.y, v.width, v.height);
-    gl_.DepthRangef(v.minDepth, v.maxDepth);
+    gl_.DepthRangeIndexed(0, v.minDepth, v.maxDepth);
     return okStatus();
   }
 
   Status execute(const cmd::SetScissor& c) {
-    gl_.Scissor(c.rect.x, c.rect.y, GLsizei(c.rect.width), GLsizei(c.rect.height));
+    gl_.ScissorIndexed(0, c.rect.x, c.rect.y, GLsizei(c.rect.width), GLsizei(c.rect.height));
     return okStatus();
   }
 
@@ -205,20 +184,22 @@ class Executor {
     }
     gl_.DepthMask(depth.write ? GL_TRUE : GL_FALSE);
 
-    switch (pipeline_->blend) {
-      case BlendMode::Opaque:
-        gl_.Disable(GL_BLEND);
-        break;
-      case BlendMode::Additive:
-        gl_.Enable(GL_BLEND);
-        gl_.BlendEquation(GL_FUNC_ADD);
-        gl_.BlendFunc(GL_ONE, GL_ONE);
-        break;
-      case BlendMode::AlphaBlend:
-        gl_.Enable(GL_BLEND);
-        gl_.BlendEquation(GL_FUNC_ADD);
-        gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        break;
+    for (GLuint i = 0; i < drawBuffers_; ++i) {
+      switch (pipeline_->blend) {
+        case BlendMode::Opaque:
+          gl_.Disablei(GL_BLEND, i);
+          break;
+        case BlendMode::Additive:
+          gl_.Enablei(GL_BLEND, i);
+          gl_.BlendEquationi(i, GL_FUNC_ADD);
+          gl_.BlendFunci(i, GL_ONE, GL_ONE);
+          break;
+        case BlendMode::AlphaBlend:
+          gl_.Enablei(GL_BLEND, i);
+          gl_.BlendEquationi(i, GL_FUNC_ADD);
+          gl_.BlendFuncSeparatei(i, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+          break;
+      }
     }
     return okStatus();
   }
@@ -381,6 +362,7 @@ class Executor {
   GlDevice& device_;
   const GladGLContext& gl_;
   const RecordedList& list_;
+  const GLuint drawBuffers_;
   uint64_t uniformBase_ = 0;
   const GlPipeline* pipeline_ = nullptr;
   const RenderPassDesc* pass_ = nullptr;

@@ -53,6 +53,7 @@ struct GlTexture {
   GLuint name = 0;
   TextureDesc desc;
   WriteTracker writes;
+  bool imported = false;  // the host's (importTexture): never deleted by the device
 };
 
 struct GlSampler {
@@ -102,6 +103,8 @@ class GlDevice final : public Device {
   Result<PipelineHandle> createGraphicsPipeline(const GraphicsPipelineDesc& desc) override;
   Result<PipelineHandle> createComputePipeline(const ComputePipelineDesc& desc) override;
   Result<QueryPoolHandle> createTimestampPool(uint32_t count) override;
+  Result<TextureHandle> importTexture(GLuint name, const TextureDesc& desc);
+  Status resetStateCache();
 
   void destroy(BufferHandle handle) override;
   void destroy(TextureHandle handle) override;
@@ -142,6 +145,10 @@ class GlDevice final : public Device {
 
  private:
   Status checkLost() const;
+  Status checkTextureDesc(const TextureDesc& desc, const std::string& name) const;
+  // Why host texture `name` does not match `desc` (its target, format, mip sizes, base level, swizzle);
+  // empty when it does.
+  std::string importProblem(GLuint name, const TextureDesc& desc) const;
   // Marks the device lost if the context reports a reset (the caller has just run GL work).
   Status checkReset();
   // Logs HandleStale for a destroy() of a handle that is not live.

@@ -1,6 +1,7 @@
 #include "gl_util.h"
 
 #include <algorithm>
+#include <array>
 
 namespace dermis::rhi::gl {
 
@@ -66,21 +67,45 @@ std::string describe(std::string_view kind, const std::string& debugName) {
 
 PixelStoreScope::PixelStoreScope(const GladGLContext& gl, Direction direction) : gl_(gl) {
   const bool pack = direction == Direction::Pack;
-  names_[0] = pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT;
-  names_[1] = pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH;
-  names_[2] = pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS;
-  names_[3] = pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS;
+  // Alignment first: it is the one parameter set to 1; every other one goes to 0 (GL_FALSE for the two
+  // byte-order flags). Compressed block sizes of 0 make compressed transfers ignore the row parameters.
+  const std::array<GLenum, kParameters> packNames = {GL_PACK_ALIGNMENT,
+                                                     GL_PACK_ROW_LENGTH,
+                                                     GL_PACK_IMAGE_HEIGHT,
+                                                     GL_PACK_SKIP_PIXELS,
+                                                     GL_PACK_SKIP_ROWS,
+                                                     GL_PACK_SKIP_IMAGES,
+                                                     GL_PACK_SWAP_BYTES,
+                                                     GL_PACK_LSB_FIRST,
+                                                     GL_PACK_COMPRESSED_BLOCK_WIDTH,
+                                                     GL_PACK_COMPRESSED_BLOCK_HEIGHT,
+                                                     GL_PACK_COMPRESSED_BLOCK_DEPTH,
+                                                     GL_PACK_COMPRESSED_BLOCK_SIZE};
+  const std::array<GLenum, kParameters> unpackNames = {GL_UNPACK_ALIGNMENT,
+                                                       GL_UNPACK_ROW_LENGTH,
+                                                       GL_UNPACK_IMAGE_HEIGHT,
+                                                       GL_UNPACK_SKIP_PIXELS,
+                                                       GL_UNPACK_SKIP_ROWS,
+                                                       GL_UNPACK_SKIP_IMAGES,
+                                                       GL_UNPACK_SWAP_BYTES,
+                                                       GL_UNPACK_LSB_FIRST,
+                                                       GL_UNPACK_COMPRESSED_BLOCK_WIDTH,
+                                                       GL_UNPACK_COMPRESSED_BLOCK_HEIGHT,
+                                                       GL_UNPACK_COMPRESSED_BLOCK_DEPTH,
+                                                       GL_UNPACK_COMPRESSED_BLOCK_SIZE};
+  names_ = pack ? packNames : unpackNames;
   bufferTarget_ = pack ? GL_PIXEL_PACK_BUFFER : GL_PIXEL_UNPACK_BUFFER;
   for (int i = 0; i < kParameters; ++i) {
-    gl_.GetIntegerv(names_[i], &saved_[i]);
-    gl_.PixelStorei(names_[i], i == 0 ? 1 : 0);
+    gl_.GetIntegerv(names_[size_t(i)], &saved_[size_t(i)]);
+    if (saved_[size_t(i)] != (i == 0 ? 1 : 0)) gl_.PixelStorei(names_[size_t(i)], i == 0 ? 1 : 0);
   }
   gl_.GetIntegerv(pack ? GL_PIXEL_PACK_BUFFER_BINDING : GL_PIXEL_UNPACK_BUFFER_BINDING, &savedBuffer_);
   gl_.BindBuffer(bufferTarget_, 0);
 }
 
 PixelStoreScope::~PixelStoreScope() {
-  for (int i = 0; i < kParameters; ++i) gl_.PixelStorei(names_[i], saved_[i]);
+  for (int i = 0; i < kParameters; ++i)
+    if (saved_[size_t(i)] != (i == 0 ? 1 : 0)) gl_.PixelStorei(names_[size_t(i)], saved_[size_t(i)]);
   gl_.BindBuffer(bufferTarget_, GLuint(savedBuffer_));
 }
 

@@ -4,6 +4,7 @@
 
 #include <glad/gl.h>
 
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -28,9 +29,10 @@ GLenum compareFunc(CompareOp op);
 // "texture 'albedo'", or "texture (unnamed)".
 std::string describe(std::string_view kind, const std::string& debugName);
 
-// Sets tightly packed rows (alignment 1, no row length or skips) and no pixel buffer for client-memory
-// transfers in one direction, restoring the host's values on destruction. Hosts commonly leave
-// GL_UNPACK_ALIGNMENT at 4 or a pixel-unpack buffer bound; either would corrupt our transfers.
+// Sets tightly packed rows (alignment 1, no row length, image height or skips, native byte order, no
+// compressed block sizes) and no pixel buffer for transfers in one direction, restoring the host's values on
+// destruction. Hosts commonly leave GL_UNPACK_ALIGNMENT at 4 or a pixel-unpack buffer bound; either would
+// corrupt our transfers.
 class PixelStoreScope {
  public:
   enum class Direction { Pack, Unpack };
@@ -40,10 +42,10 @@ class PixelStoreScope {
   PixelStoreScope& operator=(const PixelStoreScope&) = delete;
 
  private:
-  static constexpr int kParameters = 4;
+  static constexpr int kParameters = 12;
   const GladGLContext& gl_;
-  GLenum names_[kParameters];
-  GLint saved_[kParameters] = {};
+  std::array<GLenum, kParameters> names_{};
+  std::array<GLint, kParameters> saved_{};
   GLenum bufferTarget_;
   GLint savedBuffer_ = 0;
 };

@@ -10,27 +10,29 @@ namespace {
 // call in the backend belongs in this list.
 // clang-format off
 #define DERMIS_GL_FUNCTIONS(X) \
-  X(AttachShader) X(BindBuffer) X(BindBufferRange) X(BindFramebuffer) X(BindImageTexture) X(BindSampler) \
-  X(BindTextureUnit) X(BindVertexArray) X(BlendEquation) X(BlendFunc) X(BlendFuncSeparate) \
-  X(CheckNamedFramebufferStatus) X(ClearNamedFramebufferfv) X(ClipControl) X(ColorMask) X(CompileShader) \
-  X(CompressedTextureSubImage2D) X(CopyImageSubData) X(CopyNamedBufferSubData) X(CreateBuffers) \
-  X(CreateFramebuffers) X(CreateProgram) X(CreateQueries) X(CreateSamplers) X(CreateShader) \
-  X(CreateTextures) X(CreateVertexArrays) X(CullFace) X(DebugMessageCallback) X(DeleteBuffers) \
-  X(DeleteFramebuffers) X(DeleteProgram) X(DeleteQueries) X(DeleteSamplers) X(DeleteShader) \
-  X(DeleteTextures) X(DeleteVertexArrays) X(DepthFunc) X(DepthMask) X(DepthRangef) X(DetachShader) \
-  X(Disable) X(DispatchCompute) X(DrawArraysInstancedBaseInstance) \
-  X(DrawElementsInstancedBaseVertexBaseInstance) X(Enable) X(EnableVertexArrayAttrib) X(Finish) \
-  X(FrontFace) X(GetCompressedTextureImage) X(GetError) X(GetFloatv) X(GetGraphicsResetStatus) \
-  X(GetIntegeri_v) X(GetIntegerv) X(GetNamedBufferSubData) X(GetPointerv) X(GetProgramInfoLog) \
-  X(GetProgramiv) X(GetQueryObjectui64v) X(GetQueryObjectuiv) X(GetQueryiv) X(GetShaderInfoLog) \
-  X(GetShaderiv) X(GetString) X(GetTextureImage) X(InvalidateNamedFramebufferData) X(IsEnabled) \
+  X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindBufferBase) X(BindBufferRange) X(BindFramebuffer) \
+  X(BindImageTexture) X(BindSampler) X(BindTexture) X(BindTextureUnit) X(BindVertexArray) X(BlendEquationi) \
+  X(BlendEquationSeparatei) X(BlendFunci) X(BlendFuncSeparatei) X(CheckNamedFramebufferStatus) \
+  X(ClearNamedFramebufferfv) X(ClipControl) X(ColorMaski) X(CompileShader) X(CompressedTextureSubImage2D) \
+  X(CopyImageSubData) X(CopyNamedBufferSubData) X(CreateBuffers) X(CreateFramebuffers) X(CreateProgram) \
+  X(CreateQueries) X(CreateSamplers) X(CreateShader) X(CreateTextures) X(CreateVertexArrays) X(CullFace) \
+  X(DebugMessageCallback) X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram) X(DeleteQueries) \
+  X(DeleteSamplers) X(DeleteShader) X(DeleteTextures) X(DeleteVertexArrays) X(DepthFunc) X(DepthMask) \
+  X(DepthRangeIndexed) X(DetachShader) X(Disable) X(Disablei) X(DispatchCompute) \
+  X(DrawArraysInstancedBaseInstance) X(DrawElementsInstancedBaseVertexBaseInstance) X(Enable) X(Enablei) \
+  X(EnableVertexArrayAttrib) X(Finish) X(FrontFace) X(GetBooleani_v) X(GetBooleanv) \
+  X(GetCompressedTextureImage) X(GetError) X(GetFloati_v) X(GetFloatv) X(GetGraphicsResetStatus) \
+  X(GetInteger64i_v) X(GetIntegeri_v) X(GetIntegerv) X(GetNamedBufferSubData) X(GetPointerv) \
+  X(GetProgramInfoLog) X(GetProgramiv) X(GetQueryiv) X(GetQueryObjectui64v) X(GetQueryObjectuiv) \
+  X(GetShaderInfoLog) X(GetShaderiv) X(GetString) X(GetTextureImage) X(GetTextureLevelParameteriv) \
+  X(GetTextureParameteriv) X(InvalidateNamedFramebufferData) X(IsEnabled) X(IsEnabledi) X(IsTexture) \
   X(LinkProgram) X(MemoryBarrier) X(NamedBufferStorage) X(NamedBufferSubData) X(NamedFramebufferDrawBuffer) \
   X(NamedFramebufferDrawBuffers) X(NamedFramebufferTexture) X(ObjectLabel) X(PixelStorei) X(PolygonMode) \
   X(PolygonOffset) X(PopDebugGroup) X(PushDebugGroup) X(QueryCounter) X(SamplerParameterf) \
-  X(SamplerParameterfv) X(SamplerParameteri) X(Scissor) X(ShaderSource) X(TextureStorage2D) \
+  X(SamplerParameterfv) X(SamplerParameteri) X(ScissorIndexed) X(ShaderSource) X(TextureStorage2D) \
   X(TextureSubImage2D) X(UseProgram) X(VertexArrayAttribBinding) X(VertexArrayAttribFormat) \
   X(VertexArrayAttribIFormat) X(VertexArrayBindingDivisor) X(VertexArrayElementBuffer) \
-  X(VertexArrayVertexBuffer) X(Viewport) X(ViewportIndexedf)
+  X(VertexArrayVertexBuffer) X(ViewportIndexedf) X(ViewportIndexedfv)
 // clang-format on
 
 GLADapiproc loadFunction(void* userptr, const char* name) {

@@ -1,6 +1,9 @@
-// Textures: immutable 2D storage (glTextureStorage2D) with whole-level uploads.
+// Textures: immutable 2D storage (glTextureStorage2D) with whole-level uploads, and host textures adopted
+// by importTexture (used like the device's own, never deleted).
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <cstdio>
 #include <string>
 
 #include "formats.h"
@@ -9,6 +12,12 @@
 
 namespace dermis::rhi::gl {
 namespace {
+
+std::string hex(GLint value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%X", unsigned(value));
+  return text;
+}
 
 uint32_t fullMipChain(uint32_t width, uint32_t height) {
   return uint32_t(std::bit_width(std::max(width, height)));
@@ -26,12 +35,11 @@ const char* usageProblem(const FormatInfo& info, TextureUsage usage) {
 
 }  // namespace
 
-Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
-  DERMIS_TRY(checkLost());
-  const std::string name = "createTexture " + describe("texture", desc.debugName);
-  const GlFormat format = glFormat(desc.format);
+// The checks createTexture and importTexture share; `name` starts every message ("createTexture texture
+// 'a'").
+Status GlDevice::checkTextureDesc(const TextureDesc& desc, const std::string& name) const {
   const FormatInfo& info = formatInfo(desc.format);
-  if (format.internalFormat == 0)
+  if (glFormat(desc.format).internalFormat == 0)
     return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureUnsupportedFormat,
                      name + ": format " + info.name + " cannot be stored");
   if (desc.usage == TextureUsage::None)
@@ -57,7 +65,14 @@ Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
                      name + ": " + info.name + " needs a size in whole " + std::to_string(info.blockSize) +
                          "x" + std::to_string(info.blockSize) + " blocks (got " + size + ")");
 
-  GlTexture texture{0, desc, {}};
+  return okStatus();
+}
+
+Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
+  DERMIS_TRY(checkLost());
+  DERMIS_TRY(checkTextureDesc(desc, "createTexture " + describe("texture", desc.debugName)));
+  const GlFormat format = glFormat(desc.format);
+  GlTexture texture{0, desc, {}, false};
   gl_.CreateTextures(GL_TEXTURE_2D, 1, &texture.name);
   gl_.TextureStorage2D(texture.name, GLsizei(desc.mipLevels), format.internalFormat, GLsizei(desc.width),
                        GLsizei(desc.height));
@@ -75,7 +90,72 @@ void GlDevice::destroy(TextureHandle handle) {
   GlTexture texture;
   if (!textures_.erase(handle, &texture)) return reportStale("texture", textures_.wasIssued(handle));
   framebuffers_.forget(gl_, texture.name);
-  gl_.DeleteTextures(1, &texture.name);
+  if (!texture.imported) gl_.DeleteTextures(1, &texture.name);
+}
+
+std::string GlDevice::importProblem(GLuint name, const TextureDesc& desc) const {
+  GLint target = 0;
+  gl_.GetTextureParameteriv(name, GL_TEXTURE_TARGET, &target);
+  if (target != GL_TEXTURE_2D)
+    return "is not a GL_TEXTURE_2D texture (target " + std::to_string(target) + ")";
+  auto level = [&](GLint mip, GLenum parameter) {
+    GLint value = 0;
+    gl_.GetTextureLevelParameteriv(name, mip, parameter, &value);
+    return value;
+  };
+  const auto expected = GLint(glFormat(desc.format).internalFormat);
+  if (const GLint found = level(0, GL_TEXTURE_INTERNAL_FORMAT); found != expected)
+    return "has internal format 0x" + hex(found) + ", " + formatName(desc.format) + " is 0x" + hex(expected);
+  for (uint32_t mip = 0; mip < desc.mipLevels; ++mip) {
+    const GLint width = level(GLint(mip), GL_TEXTURE_WIDTH), height = level(GLint(mip), GL_TEXTURE_HEIGHT);
+    if (width != GLint(mipExtent(desc.width, mip)) || height != GLint(mipExtent(desc.height, mip)))
+      return "mip " + std::to_string(mip) + " is " + std::to_string(width) + "x" + std::to_string(height) +
+             ", the description says " + std::to_string(mipExtent(desc.width, mip)) + "x" +
+             std::to_string(mipExtent(desc.height, mip));
+  }
+  // Texture-object state that Dermis's sampler objects do not override would change what its shaders read.
+  GLint baseLevel = 0;
+  gl_.GetTextureParameteriv(name, GL_TEXTURE_BASE_LEVEL, &baseLevel);
+  if (baseLevel != 0) return "has GL_TEXTURE_BASE_LEVEL " + std::to_string(baseLevel) + " (Dermis needs 0)";
+  std::array<GLint, 4> swizzle{};
+  gl_.GetTextureParameteriv(name, GL_TEXTURE_SWIZZLE_RGBA, swizzle.data());
+  if (swizzle != std::array<GLint, 4>{GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA})
+    return "has a non-identity GL_TEXTURE_SWIZZLE_RGBA";
+  return {};
+}
+
+Result<TextureHandle> GlDevice::importTexture(GLuint name, const TextureDesc& desc) {
+  DERMIS_TRY(checkLost());
+  const std::string what =
+      "importTexture " + describe("texture", desc.debugName) + " (GL name " + std::to_string(name) + ")";
+  DERMIS_TRY(checkTextureDesc(desc, what));
+  // glIsTexture first: the parameter queries below raise GL_INVALID_OPERATION for names that are not
+  // textures.
+  if (name == 0 || !gl_.IsTexture(name))
+    return makeError(ErrorCode::InvalidArgument, MessageId::GlImportNotTexture,
+                     what + ": not a texture of the device's context (or of one sharing with it)");
+  if (const std::string problem = importProblem(name, desc); !problem.empty())
+    return makeError(ErrorCode::InvalidArgument, MessageId::GlImportMismatch, what + " " + problem);
+  // Not labelled: the object label is the host's.
+  return textures_.insert(GlTexture{name, desc, {}, true});
+}
+
+Status GlDevice::resetStateCache() {
+  DERMIS_TRY(checkLost());
+  framebuffers_.clear(gl_);
+  Status status;
+  textures_.forEach([&](TextureHandle, GlTexture& t) {
+    if (!t.imported || !status) return;
+    const std::string what = "resetStateCache: imported " + describe("texture", t.desc.debugName) +
+                             " (GL name " + std::to_string(t.name) + ")";
+    if (!gl_.IsTexture(t.name))
+      status = makeError(ErrorCode::InvalidUsage, MessageId::GlImportChanged,
+                         what + " was deleted by the host; destroy its handle");
+    else if (const std::string problem = importProblem(t.name, t.desc); !problem.empty())
+      status = makeError(ErrorCode::InvalidUsage, MessageId::GlImportChanged,
+                         what + " was respecified and now " + problem + "; destroy and import it again");
+  });
+  return status;
 }
 
 Status GlDevice::writeTexture(TextureHandle handle, uint32_t mipLevel, std::span<const std::byte> data) {

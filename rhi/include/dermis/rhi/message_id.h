@@ -18,6 +18,11 @@ namespace dermis::rhi {
   X(DeviceDebugMessage, 1005, "rhi.device.debug_message")                     \
   X(DeviceInfo, 1006, "rhi.device.info")                                      \
   X(DeviceContextFailed, 1007, "rhi.device.context_failed")                   \
+  /* adopting a host's GL objects: 1050-1069 */                               \
+  X(GlImportWrongDevice, 1050, "rhi.gl.import_wrong_device")                  \
+  X(GlImportNotTexture, 1051, "rhi.gl.import_not_texture")                    \
+  X(GlImportMismatch, 1052, "rhi.gl.import_mismatch")                         \
+  X(GlImportChanged, 1053, "rhi.gl.import_changed")                           \
   /* buffers: 1100-1199 */                                                    \
   X(BufferZeroSize, 1100, "rhi.buffer.zero_size")                             \
   X(BufferNoUsage, 1101, "rhi.buffer.no_usage")                               \

@@ -3,11 +3,22 @@
 //
 // Host contract: the device wraps the GL context that is current when createDevice() is called, and every
 // later call (the device's destructor included) must happen on a thread where that same context is current.
-// submit() sets the GL state it needs itself. It restores what hosts most often rely on: clip control (the
-// device renders with GL_LOWER_LEFT / GL_ZERO_TO_ONE), GL_FRAMEBUFFER_SRGB, the draw framebuffer binding, the
-// pixel pack/unpack state and the debug group stack. Everything else (program, vertex array, texture,
-// sampler, image and buffer bindings, viewport, scissor, depth/blend/cull enables) is left as the last
-// command set it, so a host sharing the context re-binds its own state after submit().
+//
+// State: every call leaves the context's state as the host had it. submit() queries (glGet*) each piece of
+// state its commands may change before running them and restores it afterwards: enables, clip control,
+// polygon mode, cull and front face, polygon offset, depth function and mask, viewport/depth range/scissor 0,
+// blend and colour mask of draw buffers 0-7, program, vertex array, draw framebuffer, the uniform and
+// storage buffer bindings (indexed and generic), texture/sampler units and image units the list uses, and
+// the active texture unit. Transfers (writeTexture, readbacks) save and restore the pixel pack/unpack
+// parameters and buffer bindings. Resource creation and destruction use direct state access only and
+// bind nothing. The debug group stack is balanced. Exceptions, for the device's lifetime only: with
+// GlDeviceDesc::debugOutput, GL_DEBUG_OUTPUT and GL_DEBUG_OUTPUT_SYNCHRONOUS are enabled and the debug
+// callback is chained (restored by the destructor); GL error flags raised before a Dermis call may be
+// consumed by the allocation checks of resource creation. docs/integration.md measures what saving costs.
+//
+// The backend keeps no copy of context state between calls, so a host may change any state between Dermis
+// calls without telling it. What it does remember about host objects is what importTexture() checked; see
+// resetStateCache().
 #pragma once
 
 #include <cstdint>
@@ -44,5 +55,24 @@ uint32_t debugErrorCount(const Device& device);
 // texture stays the device's: hosts may sample it with their own sampler object but must not delete it or
 // change its parameters, and should use it only while it is in ShaderRead.
 uint32_t nativeTexture(const Device& device, TextureHandle texture);
+
+// Adopts a host's GL_TEXTURE_2D texture (of the device's context, or one sharing objects with it) as a
+// TextureHandle Dermis renders into, samples or copies like its own, e.g. as FrameTarget::color/depth.
+// `desc` says what it is: format (internal format must match: RGBA16F is GL_RGBA16F, D32F is
+// GL_DEPTH_COMPONENT32F, ...), size, mip levels (each checked against the texture) and the usage Dermis
+// may put it to; the texture's base level must be 0 and its swizzle the identity. The texture stays the
+// host's: destroy() (or rhi::Owned) forgets the handle and never deletes or relabels the texture. The host
+// must not delete or respecify it while the handle lives, and must order its own use of the texture
+// around submit() as it would any GL work (same context: GL orders it). Errors: GlImportWrongDevice,
+// GlImportNotTexture, GlImportMismatch (naming the difference), and createTexture's description errors.
+Result<TextureHandle> importTexture(Device& device, uint32_t glTexture, const TextureDesc& desc);
+
+// For hosts that changed GL objects behind Dermis's back. Context state needs no reset (nothing of it is
+// cached: see the contract above). What is cached: framebuffer objects around the textures render passes
+// used, and each imported texture's checked description. This deletes the cached framebuffers (recreated on
+// the next render pass) and checks every imported texture again; GlImportChanged names the first one the
+// host deleted or respecified (destroy its handle, and import it again if it was respecified). Cheap: a few
+// glGet calls per imported texture.
+Status resetStateCache(Device& device);
 
 }  // namespace dermis::rhi::gl
