@@ -59,7 +59,10 @@ using rhi::Status;
   X(EglContext, 3503, "egl.context")                            \
   X(EglMakeCurrent, 3504, "egl.make_current")                   \
   X(GlfwInit, 3510, "glfw.init")                                \
-  X(GlfwWindow, 3511, "glfw.window")
+  X(GlfwWindow, 3511, "glfw.window")                            \
+  /* integrations/gl: 3520-3549 */                              \
+  X(GlHostLoader, 3520, "gl_host.loader")                       \
+  X(GlHostTarget, 3521, "gl_host.target")
 
 enum class MessageId : uint32_t {
 #define DERMIS_MESSAGE_ENUM(name, number, text) name = number,

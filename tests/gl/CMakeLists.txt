@@ -14,3 +14,9 @@ dermis_add_test(dermis_gl_tests LABEL gl
   LIBRARIES dermis::rhi_gl dermis::egl dermis::glad)
 # shader_test.cpp checks the log translation for other drivers' formats through the backend's private header.
 target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl/src")
+
+# A host's GL context around a whole Dermis frame: every piece of state a host can set comes back unchanged,
+# and host state does not leak into the rendering (dermis::gl_host's state snapshot and imported targets).
+dermis_add_test(dermis_gl_host_tests LABEL gl
+  SOURCES host_state_test.cpp
+  LIBRARIES dermis::gl_host dermis::egl dermis::glad)

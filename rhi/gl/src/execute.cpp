@@ -50,6 +50,8 @@ class Executor {
           GL_CLIP_DISTANCE4, GL_CLIP_DISTANCE5, GL_CLIP_DISTANCE6, GL_CLIP_DISTANCE7})
       gl_.Disable(cap);
     gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    // GL's default; llvmpipe's triangle setup rounds differently with the other convention.
+    gl_.ProvokingVertex(GL_LAST_VERTEX_CONVENTION);
     for (GLuint i = 0; i < drawBuffers_; ++i) gl_.ColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
 

@@ -43,6 +43,7 @@ HostStateScope::HostStateScope(const GladGLContext& gl, uint32_t drawBuffers, To
   gl_.GetIntegerv(GL_CLIP_ORIGIN, &clipOrigin_);
   gl_.GetIntegerv(GL_CLIP_DEPTH_MODE, &clipDepthMode_);
   gl_.GetIntegerv(GL_POLYGON_MODE, polygonMode_.data());
+  gl_.GetIntegerv(GL_PROVOKING_VERTEX, &provokingVertex_);
   gl_.GetIntegerv(GL_CULL_FACE_MODE, &cullFace_);
   gl_.GetIntegerv(GL_FRONT_FACE, &frontFace_);
   gl_.GetFloatv(GL_POLYGON_OFFSET_FACTOR, &polygonOffsetFactor_);
@@ -108,6 +109,7 @@ HostStateScope::~HostStateScope() {
   gl_.ClipControl(GLenum(clipOrigin_), GLenum(clipDepthMode_));
   // Core profiles set both faces at once; both values are equal there.
   gl_.PolygonMode(GL_FRONT_AND_BACK, GLenum(polygonMode_[0]));
+  gl_.ProvokingVertex(GLenum(provokingVertex_));
   gl_.CullFace(GLenum(cullFace_));
   gl_.FrontFace(GLenum(frontFace_));
   gl_.PolygonOffset(polygonOffsetFactor_, polygonOffsetUnits_);

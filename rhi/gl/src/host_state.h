@@ -90,6 +90,7 @@ class HostStateScope {
   GLboolean scissorTest_ = GL_FALSE;  // index 0
   GLint clipOrigin_ = 0, clipDepthMode_ = 0;
   std::array<GLint, 2> polygonMode_{};
+  GLint provokingVertex_ = 0;
   GLint cullFace_ = 0, frontFace_ = 0;
   GLfloat polygonOffsetFactor_ = 0.0f, polygonOffsetUnits_ = 0.0f;
   GLint depthFunc_ = 0;

@@ -28,7 +28,7 @@ namespace {
   X(GetTextureParameteriv) X(InvalidateNamedFramebufferData) X(IsEnabled) X(IsEnabledi) X(IsTexture) \
   X(LinkProgram) X(MemoryBarrier) X(NamedBufferStorage) X(NamedBufferSubData) X(NamedFramebufferDrawBuffer) \
   X(NamedFramebufferDrawBuffers) X(NamedFramebufferTexture) X(ObjectLabel) X(PixelStorei) X(PolygonMode) \
-  X(PolygonOffset) X(PopDebugGroup) X(PushDebugGroup) X(QueryCounter) X(SamplerParameterf) \
+  X(PolygonOffset) X(ProvokingVertex) X(PopDebugGroup) X(PushDebugGroup) X(QueryCounter) X(SamplerParameterf) \
   X(SamplerParameterfv) X(SamplerParameteri) X(ScissorIndexed) X(ShaderSource) X(TextureStorage2D) \
   X(TextureSubImage2D) X(UseProgram) X(VertexArrayAttribBinding) X(VertexArrayAttribFormat) \
   X(VertexArrayAttribIFormat) X(VertexArrayBindingDivisor) X(VertexArrayElementBuffer) \
