@@ -485,5 +485,55 @@ TEST_F(HostState, SaveRestoreCost) {
   EXPECT_EQ(rhi::gl::debugErrorCount(dev), 0u);
 }
 
+// importTexture checks what the host's texture is against the description, and never deletes it;
+// resetStateCache notices a texture the host respecified behind Dermis's back.
+TEST_F(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
+  rhi::gl::GlDeviceDesc desc;
+  desc.getProcAddress = &egl::HeadlessContext::getProcAddress;
+  auto created = rhi::gl::createDevice(desc);
+  ASSERT_OK(created);
+  rhi::Device& dev = *created.value();
+  const rhi::TextureDesc target{8, 8, 1, rhi::Format::RGBA16F, rhi::TextureUsage::RenderTarget, "host"};
+  auto failsWith = [](const auto& result, rhi::MessageId id, const char* needle) {
+    return !result.ok() && result.error().id == uint32_t(id) &&
+           result.error().message.find(needle) != std::string::npos;
+  };
+
+  EXPECT_TRUE(
+      failsWith(rhi::gl::importTexture(dev, 0, target), rhi::MessageId::GlImportNotTexture, "GL name 0"));
+  GLuint rgba8 = 0, cube = 0, mutableTexture = 0;
+  gl_->CreateTextures(GL_TEXTURE_2D, 1, &rgba8);
+  gl_->TextureStorage2D(rgba8, 1, GL_RGBA8, 8, 8);
+  gl_->CreateTextures(GL_TEXTURE_CUBE_MAP, 1, &cube);
+  gl_->TextureStorage2D(cube, 1, GL_RGBA16F, 8, 8);
+  EXPECT_TRUE(failsWith(rhi::gl::importTexture(dev, rgba8, target), rhi::MessageId::GlImportMismatch,
+                        "internal format 0x8058"));
+  EXPECT_TRUE(failsWith(rhi::gl::importTexture(dev, cube, target), rhi::MessageId::GlImportMismatch,
+                        "GL_TEXTURE_2D"));
+  rhi::TextureDesc larger = target;
+  larger.width = 16;
+  gl_->GenTextures(1, &mutableTexture);
+  gl_->BindTexture(GL_TEXTURE_2D, mutableTexture);
+  gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, 8, 8, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
+  EXPECT_TRUE(failsWith(rhi::gl::importTexture(dev, mutableTexture, larger), rhi::MessageId::GlImportMismatch,
+                        "mip 0 is 8x8"));
+
+  auto imported = rhi::gl::importTexture(dev, mutableTexture, target);
+  ASSERT_OK(imported);
+  EXPECT_EQ(rhi::gl::nativeTexture(dev, imported.value()), mutableTexture);
+  ASSERT_OK(rhi::gl::resetStateCache(dev));
+  // Respecified behind Dermis's back: the reset names it; after destroying the handle all is well again.
+  gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, 16, 16, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
+  const rhi::Status stale = rhi::gl::resetStateCache(dev);
+  EXPECT_TRUE(failsWith(stale, rhi::MessageId::GlImportChanged, "respecified"))
+      << (stale.ok() ? "ok" : stale.error().describe());
+  dev.destroy(imported.value());
+  ASSERT_OK(rhi::gl::resetStateCache(dev));
+  EXPECT_TRUE(gl_->IsTexture(mutableTexture)) << "destroy() deleted the host's texture";
+  EXPECT_EQ(rhi::gl::debugErrorCount(dev), 0u);
+
+  for (GLuint t : {rgba8, cube, mutableTexture}) gl_->DeleteTextures(1, &t);
+}
+
 }  // namespace
 }  // namespace dermis
