@@ -4,6 +4,7 @@ add_subdirectory(bench)
 # dermis-render and dermis-view load glTF scenes and write images, so they need the import library.
 if(DERMIS_WITH_IMPORT)
   add_subdirectory(render)
+  add_subdirectory(foreign-gl)
   if(DERMIS_WITH_GLFW)
     add_subdirectory(view)
   endif()

@@ -35,3 +35,11 @@ add_subdirectory(image)
 add_subdirectory(subdiv)
 add_subdirectory(plugin)
 add_subdirectory(view)
+
+# dermis-foreign-gl's smoke test: a host with its own GL context composites the skin into its scene; the
+# program checks both are in the image (examples/foreign-gl/main.cpp).
+if(TARGET dermis-foreign-gl)
+  add_test(NAME foreign_gl.smoke
+    COMMAND dermis-foreign-gl --size 256 --out "${CMAKE_CURRENT_BINARY_DIR}/output/dermis-foreign-gl.png")
+  set_tests_properties(foreign_gl.smoke PROPERTIES LABELS gl TIMEOUT 300)
+endif()
