@@ -7,7 +7,7 @@ find_package(glm REQUIRED CONFIG)
 # GL function loader: glad 2 generates a multi-context (--mx) loader at build time, so every GL device owns its
 # own function table filled through the host's getProcAddress. No GL symbol is linked directly.
 find_program(DERMIS_GLAD_EXECUTABLE glad REQUIRED DOC "glad 2 generator (Debian: python3-glad)")
-set(DERMIS_GLAD_DIR "${CMAKE_BINARY_DIR}/glad")
+set(DERMIS_GLAD_DIR "${PROJECT_BINARY_DIR}/glad")
 set(DERMIS_GLAD_EXTENSIONS
     GL_KHR_debug,GL_ARB_clip_control,GL_EXT_texture_compression_rgtc,GL_ARB_texture_compression_rgtc,GL_EXT_texture_filter_anisotropic,GL_ARB_gl_spirv)
 add_custom_command(
@@ -23,30 +23,17 @@ add_library(dermis::glad ALIAS dermis_glad)
 # EGL for headless contexts (Mesa's surfaceless platform or an EGL device).
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 
-# OpenSubdiv: the Debian config names static libraries (libosdCPU.a) that libosd-dev does not ship, so build
-# an imported target from the shared library directly.
-find_path(DERMIS_OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
-find_library(DERMIS_OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
-add_library(dermis_opensubdiv INTERFACE IMPORTED)
-target_include_directories(dermis_opensubdiv SYSTEM INTERFACE "${DERMIS_OSD_INCLUDE_DIR}")
-target_link_libraries(dermis_opensubdiv INTERFACE "${DERMIS_OSD_CPU_LIBRARY}")
+# OpenSubdiv and OpenImageIO: Debian's CMake configs are broken, so both are imported by hand (the installed
+# dermisConfig.cmake runs the same functions).
+include(DermisSystemLibraries)
+dermis_import_opensubdiv()
 
 if(DERMIS_WITH_IMPORT)
   # tinygltf: Debian ships the compiled library and a config with target TinyGLTF::TinyGLTF.
   find_package(TinyGLTF REQUIRED CONFIG)
   find_package(nlohmann_json REQUIRED CONFIG)
 
-  # OpenImageIO: Debian's exported config is unusable without extra packages: its targets reference
-  # /usr/bin/iconvert (openimageio-tools), /usr/include/opencv4 (OpenCV headers), and through Imath's config a
-  # Python binding library (python3-imath). The library itself needs none of them, so import it directly.
-  find_path(DERMIS_OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
-  find_path(DERMIS_IMATH_INCLUDE_DIR Imath/half.h REQUIRED)
-  find_library(DERMIS_OIIO_LIBRARY NAMES OpenImageIO REQUIRED)
-  find_library(DERMIS_OIIO_UTIL_LIBRARY NAMES OpenImageIO_Util REQUIRED)
-  add_library(dermis_openimageio INTERFACE IMPORTED)
-  target_include_directories(dermis_openimageio SYSTEM INTERFACE "${DERMIS_OIIO_INCLUDE_DIR}"
-                                                                 "${DERMIS_IMATH_INCLUDE_DIR}/Imath")
-  target_link_libraries(dermis_openimageio INTERFACE "${DERMIS_OIIO_LIBRARY}" "${DERMIS_OIIO_UTIL_LIBRARY}")
+  dermis_import_openimageio()
 endif()
 
 if(DERMIS_WITH_GLFW)

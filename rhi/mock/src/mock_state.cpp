@@ -147,6 +147,13 @@ ErrorCode errorCodeFor(MessageId id) {
     case MessageId::CmdFormatMismatch:
     case MessageId::CmdListReused:
       return ErrorCode::InvalidUsage;
+    // The GL backend's host-texture imports; the mock raises none of them.
+    case MessageId::GlImportWrongDevice:
+    case MessageId::GlImportNotTexture:
+    case MessageId::GlImportMismatch:
+      return ErrorCode::InvalidArgument;
+    case MessageId::GlImportChanged:
+      return ErrorCode::InvalidUsage;
     case MessageId::None:
     case MessageId::DeviceLoaderFailed:
     case MessageId::DeviceBackendError:

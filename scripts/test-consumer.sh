@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Packaging check for integrators: installs the built tree (cmake --install) into a scratch prefix, then builds
+# and runs tests/consumer against it with find_package(dermis CONFIG), and again with add_subdirectory of the
+# source tree (libraries only: no import, GLFW, tests or examples). Called by scripts/test.sh after the tests.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${DERMIS_BUILD_DIR:-$root/build}
+work="$build/consumer"
+rm -rf "$work"
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$root/tests/consumer" -B "$work/package" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$work/prefix" "${launcher[@]}" >/dev/null
+cmake --build "$work/package" -j "$(nproc)" >/dev/null
+"$work/package/dermis_consumer"
+
+cmake -S "$root/tests/consumer" -B "$work/subdirectory" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DDERMIS_CONSUMER_SOURCE_TREE="$root" "${launcher[@]}" >/dev/null
+cmake --build "$work/subdirectory" -j "$(nproc)" --target dermis_consumer >/dev/null
+"$work/subdirectory/dermis_consumer"
+echo "test-consumer: find_package and add_subdirectory consumers built and rendered"

@@ -1,0 +1,90 @@
+// Renders Dermis's default head into a small frame on a headless GL device and checks that the skin is in the
+// middle and the clear colour in a corner; also that the host-includable GLSL tree is where the package says.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "dermis/default_scene.h"
+#include "dermis/integrations/egl_context.h"
+#include "dermis/readback.h"
+#include "dermis/renderer.h"
+#include "dermis/rhi/owned.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace {
+
+using namespace dermis;
+constexpr uint32_t kSize = 96;
+
+Result<TexturePixels> render() {
+  DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, egl::createHeadlessGlDevice());
+  rhi::Device& device = *gl.device;
+  DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
+  CharacterDesc head;
+  head.cage = makeDefaultHeadCage();
+  head.material = makeDefaultHeadMaterial(64);
+  head.lightTextureWidth = head.lightTextureHeight = 256;
+  DERMIS_ASSIGN_OR_RETURN([[maybe_unused]] CharacterId id, renderer->addCharacter(head));
+
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedTexture color,
+      rhi::own(device, device.createTexture({kSize, kSize, 1, rhi::Format::RGBA16F,
+                                             rhi::TextureUsage::RenderTarget | rhi::TextureUsage::CopySrc,
+                                             "consumer.color"})));
+  DERMIS_ASSIGN_OR_RETURN(
+      rhi::OwnedTexture depth,
+      rhi::own(device, device.createTexture({kSize, kSize, 1, rhi::Format::D32F,
+                                             rhi::TextureUsage::DepthTarget, "consumer.depth"})));
+  // Look at the middle of the head's bounds from the front (+Z), from far enough to see all of it.
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& p : head.cage.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::vec3 center = 0.5f * (lo + hi);
+  const float distance = 2.5f * glm::length(hi - lo);
+  Camera camera;
+  camera.position = center + glm::vec3(0.0f, 0.0f, distance);
+  camera.view = glm::lookAt(camera.position, center, glm::vec3(0, 1, 0));
+  camera.projection = glm::perspectiveRH_ZO(glm::radians(30.0f), 1.0f, 0.1f * distance, 3.0f * distance);
+  const FrameTarget target{
+      color.get(), rhi::Format::RGBA16F, depth.get(), kSize, kSize, true, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f)};
+  DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
+  DERMIS_TRY(renderer->recordFrame(*list, camera, makeDefaultLights(), {}, target));
+  DERMIS_TRY(device.submit(*list));
+  return readTexture(device, color.get(), kSize, kSize, rhi::Format::RGBA16F, rhi::ResourceState::ShaderRead);
+}
+
+}  // namespace
+
+int main() {
+  const Result<TexturePixels> pixels = render();
+  if (!pixels.ok()) {
+    std::fprintf(stderr, "dermis_consumer: error: %s\n", pixels.error().describe().c_str());
+    return 1;
+  }
+  auto at = [&](uint32_t x, uint32_t y, uint32_t c) {
+    return pixels->values[(size_t(y) * kSize + x) * 4 + c];
+  };
+  const uint32_t mid = kSize / 2;
+  std::printf("dermis_consumer: centre (%.3f, %.3f, %.3f), corner (%.3f, %.3f, %.3f)\n", at(mid, mid, 0),
+              at(mid, mid, 1), at(mid, mid, 2), at(0, 0, 0), at(0, 0, 1), at(0, 0, 2));
+  // Skin is red-dominated; the clear colour is blue.
+  if (!(std::isfinite(at(mid, mid, 0)) && at(mid, mid, 0) > 0.01f && at(mid, mid, 0) > at(mid, mid, 2))) {
+    std::fputs("dermis_consumer: error: no skin at the centre of the frame\n", stderr);
+    return 1;
+  }
+  if (at(0, 0, 0) != 0.0f || at(0, 0, 2) != 1.0f) {
+    std::fputs("dermis_consumer: error: the corner is not the clear colour\n", stderr);
+    return 1;
+  }
+  const std::filesystem::path lights =
+      std::filesystem::path(DERMIS_CONSUMER_SHADER_DIR) / "include/dermis/lights.glsl";
+  if (!std::filesystem::exists(lights)) {
+    std::fprintf(stderr, "dermis_consumer: error: no %s\n", lights.c_str());
+    return 1;
+  }
+  std::puts("dermis_consumer: ok");
+  return 0;
+}
