@@ -8,3 +8,5 @@ build=${DERMIS_BUILD_DIR:-$root/build}
 "$root/scripts/build.sh"
 # No display is needed: GL tests use headless EGL on Mesa llvmpipe.
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 600
+# Packaging: the installed tree and add_subdirectory both build and run tests/consumer.
+"$root/scripts/test-consumer.sh"

@@ -386,6 +386,7 @@ TEST_F(HostState, WholeFrameLeavesEveryHostStateAsItWas) {
   ASSERT_EQ(gl_->GetError(), GLenum(GL_NO_ERROR)) << "the test's own state setup is invalid";
   const gl::GlStateSnapshot before = reader_->read();
   ASSERT_GT(before.size(), 500u);
+  std::printf("[ state    ] %zu snapshot entries\n", before.size());
 
   TexturePixels hosted;
   {
