@@ -32,6 +32,10 @@ target_link_libraries(dermis PUBLIC dermis::rhi glm::glm PRIVATE dermis::shaders
 target_compile_definitions(dermis PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 dermis_set_warnings(dermis)
 
+# The CPU skeleton, animation and skinning: core code whatever DERMIS_WITH_IMPORT says, since the frame uses
+# skinVertices (before, with the import library off, dermis::dermis did not link).
+target_sources(dermis PRIVATE core/skeleton/animation.cpp core/skeleton/pose.cpp core/skeleton/skinning.cpp)
+
 add_subdirectory(subdiv)
 if(DERMIS_WITH_IMPORT)
   add_subdirectory(image)

@@ -1,10 +1,5 @@
 # dermis::import: glTF 2.0 characters (tinygltf) with their textures (dermis::image). The CPU skeleton, animation
-# and skinning it produces data for are plain core code, compiled into dermis::dermis from here so that this
-# directory owns them without touching the core's source list.
-target_sources(dermis PRIVATE
-  ${PROJECT_SOURCE_DIR}/src/core/skeleton/animation.cpp
-  ${PROJECT_SOURCE_DIR}/src/core/skeleton/pose.cpp
-  ${PROJECT_SOURCE_DIR}/src/core/skeleton/skinning.cpp)
+# and skinning it produces data for are core code (src/CMakeLists.txt).
 
 add_library(dermis_import STATIC
   accessors.cpp
