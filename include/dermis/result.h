@@ -60,6 +60,9 @@ using rhi::Status;
   X(EglMakeCurrent, 3504, "egl.make_current")                     \
   X(GlfwInit, 3510, "glfw.init")                                  \
   X(GlfwWindow, 3511, "glfw.window")                              \
+  /* integrations/gl: 3520-3549 */                                \
+  X(GlHostLoader, 3520, "gl_host.loader")                         \
+  X(GlHostTarget, 3521, "gl_host.target")                         \
   /* light transport (profiles, reference, kernels): 3600-3649 */ \
   X(ProfileInvalid, 3600, "profile.invalid")
 

@@ -22,6 +22,11 @@ namespace dermis::rhi {
   X(DeviceNoVulkanDevice, 1010, "rhi.device.no_vulkan_device")                \
   X(DeviceMissingFeature, 1011, "rhi.device.missing_feature")                 \
   X(DeviceValidationMessage, 1012, "rhi.device.validation_message")           \
+  /* adopting a host's GL objects: 1050-1069 */                               \
+  X(GlImportWrongDevice, 1050, "rhi.gl.import_wrong_device")                  \
+  X(GlImportNotTexture, 1051, "rhi.gl.import_not_texture")                    \
+  X(GlImportMismatch, 1052, "rhi.gl.import_mismatch")                         \
+  X(GlImportChanged, 1053, "rhi.gl.import_changed")                           \
   /* buffers: 1100-1199 */                                                    \
   X(BufferZeroSize, 1100, "rhi.buffer.zero_size")                             \
   X(BufferNoUsage, 1101, "rhi.buffer.no_usage")                               \
