@@ -90,6 +90,8 @@ ErrorCode errorCodeFor(MessageId id) {
     case MessageId::DeviceOutOfMemory:
       return ErrorCode::OutOfMemory;
     case MessageId::DeviceVersionTooLow:
+    case MessageId::DeviceNoVulkanDevice:
+    case MessageId::DeviceMissingFeature:
     case MessageId::QueryUnsupported:
       return ErrorCode::Unsupported;
     case MessageId::ShaderCompileFailed:
@@ -154,6 +156,11 @@ ErrorCode errorCodeFor(MessageId id) {
       return ErrorCode::InvalidArgument;
     case MessageId::GlImportChanged:
       return ErrorCode::InvalidUsage;
+    // The Vulkan backend's host-image checks and validation-layer reports; the mock raises none of them.
+    case MessageId::CmdHostImageInvalid:
+      return ErrorCode::InvalidUsage;
+    case MessageId::DeviceValidationMessage:
+      return ErrorCode::Backend;
     case MessageId::None:
     case MessageId::DeviceLoaderFailed:
     case MessageId::DeviceBackendError:
