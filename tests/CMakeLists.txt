@@ -12,6 +12,16 @@ target_compile_definitions(dermis_test_support INTERFACE
 target_link_libraries(dermis_test_support INTERFACE GTest::gtest GTest::gtest_main)
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output")
 
+# Every GL device a test renders on comes from test::createCheckedGlDevice: a KHR_debug error-type message fails
+# the test whose GL call caused it. Linked into every test labelled gl.
+add_library(dermis_checked_gl_device STATIC support/checked_gl_device.cpp)
+target_link_libraries(dermis_checked_gl_device PUBLIC dermis_test_support dermis::egl)
+dermis_set_warnings(dermis_checked_gl_device)
+add_test(NAME tests.gl_devices_are_checked
+  COMMAND ${CMAKE_COMMAND} -DTESTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/support/check_gl_devices_are_checked.cmake")
+set_tests_properties(tests.gl_devices_are_checked PROPERTIES LABELS unit)
+
 # dermis_add_test(<name> LABEL <unit|gl|...> SOURCES <files...> LIBRARIES <targets...> [ONE_PROCESS])
 # Each GoogleTest case becomes its own CTest test, except with ONE_PROCESS: binaries linking OpenImageIO pay
 # about 1.4 s of shared-library loading per process, so they run as a single CTest test.
@@ -19,6 +29,9 @@ function(dermis_add_test name)
   cmake_parse_arguments(ARG "ONE_PROCESS" "" "LABEL;SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE dermis_test_support ${ARG_LIBRARIES})
+  if(ARG_LABEL STREQUAL "gl")
+    target_link_libraries(${name} PRIVATE dermis_checked_gl_device)
+  endif()
   dermis_set_warnings(${name})
   if(ARG_ONE_PROCESS)
     add_test(NAME ${name} COMMAND ${name})

@@ -6,6 +6,7 @@ dermis_add_test(dermis_gl_tests LABEL gl
     command_errors_test.cpp
     compute_test.cpp
     context_test.cpp
+    debug_errors_test.cpp
     draw_test.cpp
     formats_test.cpp
     resources_test.cpp

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "checked_gl_device.h"
 #include "gl_test_support.h"
 
 namespace dermis::test {
@@ -304,7 +305,7 @@ TEST(GlDebugOutput, DevicesDestroyedInCreationOrderAreSafe) {
 }
 
 TEST(GlDeviceLifetime, DestructionFreesEveryGlObject) {
-  auto gl = egl::createHeadlessGlDevice();
+  auto gl = test::createCheckedGlDevice();
   ASSERT_TRUE(gl.ok()) << gl.error().describe();
   Device& device = *gl.value().device;
   const std::string compute = "#version 450\nlayout(local_size_x = 1) in;\nvoid main() {}\n";

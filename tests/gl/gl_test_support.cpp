@@ -1,4 +1,5 @@
 #include "gl_test_support.h"
+#include "checked_gl_device.h"
 
 #include <bit>
 #include <cstdio>
@@ -46,7 +47,7 @@ float linearToSrgb(float c) {
 }
 
 void GlBackend::SetUp() {
-  auto gl = egl::createHeadlessGlDevice({}, [this](const LogMessage& message) {
+  auto gl = test::createCheckedGlDevice([this](const LogMessage& message) {
     logged_.push_back({message.level, message.id, std::string(message.text)});
   });
   ASSERT_TRUE(gl.ok()) << "no headless GL device: " << gl.error().describe();
@@ -55,15 +56,11 @@ void GlBackend::SetUp() {
 
 void GlBackend::TearDown() {
   if (!gl_.device) return;
-  // DERMIS_GL_TEST_LOG=1 prints everything the device logged, driver debug messages included.
+  // GL errors already failed the test where they happened (createCheckedGlDevice); this is for reading the
+  // rest. DERMIS_GL_TEST_LOG=1 prints everything the device logged, driver debug messages included.
   if (const char* verbose = std::getenv("DERMIS_GL_TEST_LOG"); verbose && *verbose == '1')
     for (const LoggedMessage& m : logged_)
       std::fprintf(stderr, "  [%s %u] %s\n", logLevelName(m.level), m.id, m.text.c_str());
-  std::string errors;
-  for (const LoggedMessage& m : logged_)
-    if (m.id == uint32_t(MessageId::DeviceDebugMessage) && m.level == LogLevel::Error)
-      errors += "\n  " + m.text;
-  EXPECT_EQ(gl::debugErrorCount(*gl_.device), 0u) << "GL reported API errors:" << errors;
 }
 
 uint32_t GlBackend::countLogged(MessageId id) const {

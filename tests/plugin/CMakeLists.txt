@@ -47,7 +47,7 @@ endif()
 # Dilation and Poisson-disc blur passes against their CPU references. They use the passes' classes directly.
 add_library(dermis_blur_test_support STATIC blur_reference.cpp light_texture_support.cpp)
 target_include_directories(dermis_blur_test_support PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_test_support)
+target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_checked_gl_device)
 dermis_set_warnings(dermis_blur_test_support)
 
 dermis_add_test(dermis_dilation_gl_tests LABEL gl

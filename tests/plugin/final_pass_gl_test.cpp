@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>
 
+#include "checked_gl_device.h"
 #include "core/gpu_material.h"
 #include "dermis/image.h"
 #include "dermis/integrations/egl_context.h"
@@ -180,7 +181,7 @@ struct Fixture : ::testing::Test {
     // off, which pow(N.H, 30) turns into 3e-3 of specular); its SoA path filters in float, as hardware does.
     // Mesa reads the flag when the first context starts; an explicit GALLIVM_PERF in the environment wins.
     setenv("GALLIVM_PERF", "no_aos_sampling", 0);
-    auto created = egl::createHeadlessGlDevice();
+    auto created = test::createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = std::move(created.value());
     shaders = std::make_unique<ShaderCache>(*gl.device);

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "checked_gl_device.h"
 #include "core/gpu_material.h"
 #include "core/shadow_fit.h"
 #include "dermis/default_scene.h"
@@ -219,7 +220,7 @@ void expectMatchesGolden(const image::Image& actual, const std::string& name) {
 
 struct Golden : ::testing::Test {
   void SetUp() override {
-    auto created = egl::createHeadlessGlDevice();
+    auto created = test::createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = std::move(created.value());
   }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "checked_gl_device.h"
 #include "core/gpu_material.h"
 #include "dermis/default_scene.h"
 #include "dermis/import/material_convert.h"
@@ -50,7 +51,7 @@ Material noisyMaterial(uint32_t width, uint32_t height) {
 
 struct Fixture : ::testing::Test {
   void SetUp() override {
-    auto created = egl::createHeadlessGlDevice();
+    auto created = test::createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = std::move(created.value());
   }

@@ -1,4 +1,5 @@
 #include "light_texture_support.h"
+#include "checked_gl_device.h"
 
 #include <cmath>
 #include <numbers>
@@ -38,7 +39,7 @@ std::vector<Light> headLights() {
 }  // namespace
 
 void LightTextureGl::SetUp() {
-  auto created = egl::createHeadlessGlDevice();
+  auto created = test::createCheckedGlDevice();
   ASSERT_TRUE(created.ok()) << created.error().describe();
   gl = std::move(created.value());
   shaders = std::make_unique<ShaderCache>(*gl.device);

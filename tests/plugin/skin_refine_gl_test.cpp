@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "checked_gl_device.h"
 #include "core/character_geometry.h"
 #include "core/gpu_types.h"
 #include "dermis/animation.h"
@@ -56,7 +57,7 @@ TEST_P(SkinRefine, GpuMatchesCpuReferenceAtSeveralTimes) {
   ASSERT_FALSE(character.animations.empty());
   const uint32_t jointCount = uint32_t(character.skeleton.skin.joints.size());
 
-  auto gl = egl::createHeadlessGlDevice();
+  auto gl = test::createCheckedGlDevice();
   ASSERT_TRUE(gl.ok()) << gl.error().describe();
   rhi::Device& device = *gl->device;
   ShaderCache shaders(device);

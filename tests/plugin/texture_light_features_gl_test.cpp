@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "checked_gl_device.h"
 #include "core/gpu_mesh.h"
 #include "core/shader_cache.h"
 #include "core/shadow_fit.h"
@@ -59,7 +60,7 @@ RenderMesh headMesh() {
 
 struct FeaturesGl : ::testing::Test {
   void SetUp() override {
-    auto created = egl::createHeadlessGlDevice();
+    auto created = test::createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = std::move(created.value());
     shaders = std::make_unique<ShaderCache>(*gl.device);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "checked_gl_device.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
@@ -19,7 +20,7 @@ constexpr float kPoison = -7.0f;  // exactly representable in half float, and no
 
 struct Fixture : ::testing::Test {
   void SetUp() override {
-    auto created = egl::createHeadlessGlDevice();
+    auto created = test::createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = std::move(created.value());
     auto made = Renderer::create(*gl.device);

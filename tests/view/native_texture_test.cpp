@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "checked_gl_device.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/rhi/gl/gl_device.h"
 #include "dermis/rhi/mock/mock_device.h"
@@ -20,7 +21,7 @@ GLADapiproc load(void* /*userptr*/, const char* name) {
 class NativeTexture : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto gl = egl::createHeadlessGlDevice();
+    auto gl = test::createCheckedGlDevice();
     ASSERT_TRUE(gl.ok()) << gl.error().describe();
     gl_ = std::move(gl.value());
     ASSERT_TRUE(gladLoadGLContextUserPtr(&table_, &load, nullptr));
