@@ -190,7 +190,8 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     rhi::TextureHandle diffuse = c.light.get();
     c.frameHadDilation = settings.dilation;
     if (settings.dilation) {
-      if (!c.dilated) {
+      // Both, or again: a failed seed allocation must not leave a dilated texture without seeds.
+      if (!c.dilated || !c.seeds.ping) {
         DERMIS_ASSIGN_OR_RETURN(c.dilated,
                                 lightLikeTexture(device, c, rhi::TextureUsage::Storage, ".dilated"));
         DERMIS_ASSIGN_OR_RETURN(c.seeds,

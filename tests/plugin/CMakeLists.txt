@@ -77,3 +77,8 @@ target_include_directories(dermis_final_pass_mock_tests PRIVATE "${PROJECT_SOURC
 dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
   SOURCES renderer_frame_mock_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_mock)
+
+# Allocation failure and device loss on the mock RHI: errors from the call that met them, nothing leaked.
+dermis_add_test(dermis_device_faults_mock_tests LABEL unit
+  SOURCES device_faults_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)
