@@ -16,6 +16,7 @@ option(DERMIS_BUILD_EXAMPLES "Build dermis-render, dermis-view and dermis-bench"
 option(DERMIS_WITH_GLFW "Build the GLFW integration and dermis-view" ON)
 option(DERMIS_WITH_IMPORT "Build the glTF/texture import library (tinygltf, OpenImageIO)" ON)
 option(DERMIS_WARNINGS_AS_ERRORS "Treat warnings in Dermis's own code as errors" ON)
+option(DERMIS_BUILD_FUZZERS "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DermisWarnings)
@@ -34,4 +35,8 @@ endif()
 if(DERMIS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DERMIS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

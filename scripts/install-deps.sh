@@ -18,6 +18,8 @@ packages=(
   libvulkan-dev glslang-tools spirv-tools mesa-vulkan-drivers vulkan-validationlayers
   # tests
   libgtest-dev libgmock-dev
+  # fuzzing (scripts/fuzz.sh): clang 14 with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev libfuzzer-14-dev
 )
 
 missing=()

@@ -135,7 +135,9 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
           : 0.0f;
 
   bool firstCharacter = true;
-  for (auto& [id, c] : r.characters) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambdas below.
+  for (auto& entry : r.characters) {
+    auto& c = entry.second;
     rhi::ScopedDebugLabel label(list, "dermis.character." + c.name);
     if (c.geometry.isSkinned()) {
       if (c.jointMatrices.empty())
