@@ -82,3 +82,7 @@ dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
 dermis_add_test(dermis_device_faults_mock_tests LABEL unit
   SOURCES device_faults_mock_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_mock)
+# The same on the GL backend (llvmpipe), with GL_OUT_OF_MEMORY and context resets injected through the loader.
+dermis_add_test(dermis_device_faults_gl_tests LABEL gl
+  SOURCES device_faults_gl_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_gl dermis::egl dermis::glad)

@@ -35,16 +35,20 @@ ExpectGlErrors::~ExpectGlErrors() {
   innermostExpectation = outer_;
 }
 
-Result<egl::HeadlessGl> createCheckedGlDevice(rhi::LogCallback log) {
-  egl::HeadlessContextDesc desc;
-  desc.debug = true;
-  return egl::createHeadlessGlDevice(desc, [log = std::move(log)](const rhi::LogMessage& message) {
+rhi::LogCallback checkedGlLog(rhi::LogCallback log) {
+  return [log = std::move(log)](const rhi::LogMessage& message) {
     const bool expected = isGlError(message) && countOrFailGlError(message);
     if (log)
       log(message);
     else if (!expected)
       rhi::logToStderr(message);
-  });
+  };
+}
+
+Result<egl::HeadlessGl> createCheckedGlDevice(rhi::LogCallback log) {
+  egl::HeadlessContextDesc desc;
+  desc.debug = true;
+  return egl::createHeadlessGlDevice(desc, checkedGlLog(std::move(log)));
 }
 
 }  // namespace dermis::test

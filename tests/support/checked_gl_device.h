@@ -12,6 +12,10 @@
 
 namespace dermis::test {
 
+// The log callback behind createCheckedGlDevice, for tests that make a device with rhi::gl::createDevice
+// themselves (on a loader of their own): fails the running test on a GL error, then forwards to `log`.
+rhi::LogCallback checkedGlLog(rhi::LogCallback log = {});
+
 // egl::createHeadlessGlDevice with debug output forced on. `log` still receives every message (errors
 // included); left empty, warnings and errors go to stderr as with the backend's default sink.
 Result<egl::HeadlessGl> createCheckedGlDevice(rhi::LogCallback log = {});
