@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Builds the whole test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc, -O1 -g) into build-asan
+# and runs it. Any ASan report, UB (-fno-sanitize-recover: the first one fails its test) or leak fails the run.
+# CI runs it from scripts/test.sh. Extra arguments go to ctest (e.g. -L gl, -R Blur).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${DERMIS_ASAN_BUILD_DIR:-$root/build-asan}
+
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" "${launcher[@]}" >/dev/null
+cmake --build "$build" -j "$(nproc)"
+
+# Mesa's EGL/GLX vendor libraries and its DRI driver (llvmpipe) are dlopen'ed by libglvnd and dlclose'd when
+# the last context goes. LeakSanitizer runs at exit, after that, so the stacks of what Mesa allocated point
+# into unmapped code: unresolvable "<unknown module>" frames that no suppression can name. Preloading them
+# keeps them mapped for the whole process, so every frame resolves and a Dermis leak is told from a Mesa one.
+# libasan must still come first in the initial library list.
+multiarch=$(gcc -print-multiarch)
+mesa=()
+for lib in "/usr/lib/$multiarch/libEGL_mesa.so.0" "/usr/lib/$multiarch/libGLX_mesa.so.0" \
+           "/usr/lib/$multiarch/dri/swrast_dri.so"; do
+  [ -e "$lib" ] && mesa+=("$lib")
+done
+export LD_PRELOAD="$(gcc -print-file-name=libasan.so) ${mesa[*]}"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Leaks inside Mesa itself (named by library below, with why) are not ours to fix; nothing else is suppressed.
+export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions=0
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 "$@"
