@@ -7,6 +7,7 @@ find_path(DERMIS_STB_INCLUDE_DIR stb/stb_dxt.h REQUIRED DOC "Directory holding s
 add_library(dermis_image STATIC
   bc5.cpp
   convert.cpp
+  exr_check.cpp
   image_read.cpp
   image_shape.cpp
   image_write.cpp

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dermis/image.h"
+#include "exr_check.h"
 #include "oiio_errors.h"
 #include "png_check.h"
 
@@ -60,7 +61,17 @@ Result<Image> decode(OIIO::ImageInput& input, std::string_view name) {
   image.channels = uint32_t(spec.nchannels);
   image.srgb = declaresSrgb(spec, input.format_name());
   image.pixels.resize(size_t(image.width) * image.height * image.channels);
-  const bool read = input.read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, image.pixels.data());
+  // OIIO 2.4's read_image allocates a scratch buffer of 64 MB (a chunk of scanlines) per call, whatever the
+  // image's size; reading a scanline file row by row converts through a one-row buffer instead. Tiled files
+  // go through read_image.
+  bool read = true;
+  if (spec.tile_width == 0) {
+    const size_t rowValues = size_t(image.width) * image.channels;
+    for (uint32_t row = 0; row < image.height && read; ++row)
+      read = input.read_scanline(spec.y + int(row), spec.z, OIIO::TypeFloat, &image.pixels[row * rowValues]);
+  } else {
+    read = input.read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, image.pixels.data());
+  }
   // The JPEG and TIFF readers return true for truncated data and only record the problem, so look at both.
   const std::string problem = takeOiioError(input);
   if (!read || !problem.empty())
@@ -109,6 +120,7 @@ Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view nam
                            const std::string& oiioName) {
   if (data.empty()) return readError(ErrorCode::InvalidData, MessageId::ImageRead, name, "no data (0 bytes)");
   if (hasPngSignature(data)) DERMIS_TRY(checkPngStream(data, name));
+  if (hasExrSignature(data)) DERMIS_TRY(checkExrHeader(data, name));
   OIIO::Filesystem::IOMemReader proxy(data.data(), data.size());
   return openAndDecode(oiioName, &proxy, name);
 }
@@ -134,12 +146,13 @@ Result<Image> readImage(const std::filesystem::path& path) {
                      std::string("cannot open: ") + std::strerror(errno));
   std::array<std::byte, 8> signature{};
   file.read(reinterpret_cast<char*>(signature.data()), signature.size());
-  if (!file || !hasPngSignature(signature)) {
+  if (!file || !(hasPngSignature(signature) || hasExrSignature(signature))) {
     file.close();
     return openAndDecode(name, nullptr, name);
   }
 
-  // PNGs are checked before libpng sees them (see png_check.h), which needs the whole file in memory.
+  // PNGs and EXRs are checked before libpng or OpenEXR see them (png_check.h, exr_check.h), which needs the
+  // whole file in memory.
   std::vector<std::byte> bytes;
   try {
     bytes.resize(size);

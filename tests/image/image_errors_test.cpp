@@ -1,6 +1,7 @@
 // Every failure is an error value with the right id, a message naming the file, no crash and no output from
 // OpenImageIO or the libraries under it.
 #include <algorithm>
+#include <cstring>
 #include <string_view>
 
 #include <gtest/gtest.h>
@@ -189,6 +190,23 @@ TEST(ImageErrors, TruncatedJpegAndExrAreImageRead) {
     const Error error = expectReadFails(cutCopy(cutName, bytes, bytes.size() / 2), MessageId::ImageRead);
     EXPECT_NE(error.message.find("truncated or damaged"), std::string::npos) << error.message;
   }
+}
+
+// OpenEXR allocates a header attribute at its declared size before reading it (image_decode_fuzzer found a
+// 395-byte file that made it allocate 2 GB); exr_check.h refuses sizes beyond the end of the data.
+TEST(ImageErrors, ExrAttributeLargerThanTheFileIsImageReadBeforeAnyAllocation) {
+  std::vector<std::byte> bytes = writtenFile("attribute.exr");
+  // The first attribute ("channels"): name, type, then its int32 size.
+  const size_t nameEnd = 8 + std::string_view("channels").size() + 1;
+  const size_t sizeAt = nameEnd + std::string_view("chlist").size() + 1;
+  ASSERT_EQ(std::memcmp(bytes.data() + 8, "channels\0chlist\0", nameEnd - 8 + 7), 0);
+  const int32_t huge = 0x7fffffff;
+  std::memcpy(bytes.data() + sizeAt, &huge, 4);
+  const auto path = scratchPath("attribute-huge.exr");
+  test::writeBytes(path, bytes);
+  for (const Error& error : {expectReadFails(path, MessageId::ImageRead),
+                             expectMemoryReadFails(bytes, "attribute-huge.exr", MessageId::ImageRead)})
+    EXPECT_NE(error.message.find("declares 2147483647 bytes"), std::string::npos) << error.message;
 }
 
 TEST(ImageErrors, UnsupportedOutputExtensionIsImageWrite) {
