@@ -11,6 +11,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${DERMIS_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${DERMIS_FUZZ_SECONDS:-30}
+# Per-input limit before an input counts as a hang. Generous: a damaged image that its hinted reader refuses
+# makes OpenImageIO 2.4 try every other reader (LibRaw, JPEG 2000 with its thread pool, ...), which under ASan
+# on a loaded 2-core machine took up to 58 s for one input.
+timeout=${DERMIS_FUZZ_TIMEOUT:-120}
 targets=("$@")
 ((${#targets[@]})) || targets=(gltf_import_fuzzer image_decode_fuzzer)
 
@@ -30,9 +34,9 @@ for target in "${targets[@]}"; do
   corpus=$build/corpus/$target
   mkdir -p "$corpus"
   echo "dermis: fuzzing $target for ${seconds}s"
-  # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: an input may not make the importer
+  # -timeout: see above; -rss_limit_mb: an input may not make the importer
   # allocate without bound (readers cap extents at kMaxImageExtent). The seed directory is only read.
-  "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$corpus" "$root/tests/fuzz/corpus/$target" \
     2>"$build/$target.log" || {
     tail -n 60 "$build/$target.log"
