@@ -66,7 +66,8 @@ Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan)
     c.dilated.reset();
     c.seeds = {};
     c.lit.reset();
-  } else if (dilates && !c.dilated) {
+  } else if (dilates && (!c.dilated || !c.seeds.ping)) {
+    // Both, or again: a failed seed allocation must not leave a dilated texture without seeds.
     DERMIS_ASSIGN_OR_RETURN(c.dilated, lightLikeTexture(device, c, rhi::TextureUsage::Storage, ".dilated"));
     DERMIS_ASSIGN_OR_RETURN(c.seeds,
                             DilationPass::createSeedBuffers(device, c.lightWidth, c.lightHeight, c.name));

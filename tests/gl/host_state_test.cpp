@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "checked_gl_device.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/integrations/gl_host.h"
@@ -362,7 +363,7 @@ TEST_F(HostState, WholeFrameLeavesEveryHostStateAsItWas) {
   // The reference: the same frame on a fresh context with Dermis's own targets.
   TexturePixels clean;
   {
-    auto headless = egl::createHeadlessGlDevice();
+    auto headless = test::createCheckedGlDevice();
     ASSERT_OK(headless);
     rhi::Device& device = *headless.value().device;
     auto color =

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "checked_gl_device.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
@@ -33,7 +34,7 @@ constexpr float kPoison = -7.0f;
 
 struct DirectLightingGl : ::testing::TestWithParam<float> {
   void SetUp() override {
-    auto made = egl::createHeadlessGlDevice();
+    auto made = test::createCheckedGlDevice();
     ASSERT_TRUE(made.ok()) << made.error().describe();
     gl = std::move(made.value());
     auto renderer = Renderer::create(*gl.device);

@@ -1,4 +1,5 @@
 #include "stability_device.h"
+#include "checked_gl_device.h"
 
 #include "dermis/integrations/egl_context.h"
 #include "dermis/rhi/gl/gl_device.h"
@@ -25,7 +26,7 @@ const std::vector<std::string>& stabilityBackends() {
 
 Result<std::unique_ptr<StabilityDevice>> createStabilityDevice(const std::string& backend) {
   if (backend == "gl") {
-    DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, egl::createHeadlessGlDevice());
+    DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, test::createCheckedGlDevice());
     return std::unique_ptr<StabilityDevice>(new GlStabilityDevice(std::move(gl)));
   }
   return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,

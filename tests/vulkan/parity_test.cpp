@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "checked_gl_device.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
@@ -111,7 +112,7 @@ Result<FrameImages> renderHead(rhi::Device& device, const RenderSettings& settin
 class GlVulkanParity : public VulkanBackend {
  protected:
   void compare(const RenderSettings& settings) {
-    auto gl = egl::createHeadlessGlDevice();
+    auto gl = test::createCheckedGlDevice();
     ASSERT_TRUE(gl.ok()) << gl.error().describe();
     auto onGl = renderHead(*gl.value().device, settings);
     ASSERT_OK(onGl);
