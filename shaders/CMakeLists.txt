@@ -13,7 +13,10 @@ set(DERMIS_ENTRY_SHADERS
     fullscreen.vert
     blur.frag
     blur.comp
-    shadow.vert)
+    shadow.vert
+    stretch.vert
+    stretch.frag
+    gaussian_blur.comp)
 
 add_library(dermis_shaders STATIC src/embedded.cpp)
 add_library(dermis::shaders ALIAS dermis_shaders)

@@ -7,10 +7,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(std140, binding = 0) uniform BlurParams { DermisBlurParams blur; };
 layout(binding = 1) uniform sampler2D dilatedLight;
+layout(binding = 3) uniform sampler2D stretchMap;  // StretchPass: mm per texel along u, v
 layout(rgba16f, binding = 2) writeonly uniform image2D blurredLight;
 
 void main() {
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(texel, blur.size.xy))) return;
-  imageStore(blurredLight, texel, dermisPoissonBlur(dilatedLight, texel, blur));
+  imageStore(blurredLight, texel, dermisPoissonBlur(dilatedLight, stretchMap, texel, blur));
 }

@@ -4,6 +4,8 @@
 add_library(dermis STATIC
   core/character_geometry.cpp
   core/default_scene.cpp
+  core/blur_kernel.cpp
+  core/character_blur.cpp
   core/diffusion_profile.cpp
   core/frame.cpp
   core/gpu_mesh.cpp
@@ -23,6 +25,8 @@ add_library(dermis STATIC
   core/poisson_disc.cpp
   passes/dilation_pass.cpp
   passes/blur_pass.cpp
+  passes/stretch_pass.cpp
+  passes/gaussian_blur_pass.cpp
   core/shadow_fit.cpp
   passes/shadow_pass.cpp)
 add_library(dermis::dermis ALIAS dermis)

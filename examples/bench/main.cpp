@@ -119,7 +119,6 @@ Status run(const Options& options) {
         settings.timestamps = true;
         settings.blurTaps = taps;
         settings.blurImplementation = implementation;
-        settings.blurRadiusTexels = 12.0f * float(size) / 1024.0f;
         DERMIS_ASSIGN_OR_RETURN(auto ms,
                                 measure(device, *renderer, camera, lights, settings, target, options.frames));
         double total = 0;

@@ -18,13 +18,31 @@ void drawSettings(RenderSettings& settings) {
   ImGui::Checkbox("dilation", &settings.dilation);
   ImGui::SameLine();
   ImGui::Checkbox("blur", &settings.blur);
-  ImGui::SliderFloat("radius", &settings.blurRadiusTexels, 0.0f, 48.0f, "%.1f texels");
-  // The blur has Poisson-disc patterns of 8, 16, 32 and 64 taps only, so the slider steps through those.
-  int step = 0;
-  while (step < 3 && (8u << step) < settings.blurTaps) ++step;
-  const std::string taps = std::to_string(8u << step);
-  if (ImGui::SliderInt("taps", &step, 0, 3, taps.c_str(), ImGuiSliderFlags_NoInput))
-    settings.blurTaps = 8u << step;
+  // The blur's size comes from the diffusion profile and the mesh's stretch; the kernel is a choice.
+  bool burley = settings.profile.kind == ProfileKind::BurleyNormalized;
+  if (ImGui::Checkbox("Burley profile", &burley))
+    settings.profile = burley ? DiffusionProfile::burleySkin() : DiffusionProfile::sixGaussianSkin();
+  int kernel = int(settings.blurKernel);
+  if (ImGui::Combo("kernel", &kernel, "poisson-disc\0separable-sum-of-gaussians\0separable-gaussian\0")) {
+    settings.blurKernel = BlurKernel(kernel);
+    // The separable kernels are compute only.
+    if (settings.blurKernel != BlurKernel::PoissonDisc)
+      settings.blurImplementation = RenderSettings::BlurImplementation::Compute;
+  }
+  if (settings.blurKernel == BlurKernel::PoissonDisc) {
+    // The blur has Poisson-disc patterns of 8, 16, 32 and 64 taps only, so the slider steps through those.
+    int step = 0;
+    while (step < 3 && (8u << step) < settings.blurTaps) ++step;
+    const std::string taps = std::to_string(8u << step);
+    if (ImGui::SliderInt("taps", &step, 0, 3, taps.c_str(), ImGuiSliderFlags_NoInput))
+      settings.blurTaps = 8u << step;
+  } else {
+    // Odd tap counts 3..31 per 1D pass.
+    int half = int(settings.gaussianTaps / 2);
+    const std::string taps = std::to_string(2 * half + 1);
+    if (ImGui::SliderInt("taps/pass", &half, 1, 15, taps.c_str(), ImGuiSliderFlags_NoInput))
+      settings.gaussianTaps = uint32_t(2 * half + 1);
+  }
 }
 
 void drawTimings(const PanelInfo& info) {

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "dermis/diffusion_profile.h"
 #include "dermis/rhi/format.h"
 #include "dermis/rhi/handles.h"
 
@@ -19,6 +20,26 @@ struct Camera {
   glm::vec3 position{0.0f};  // world space, for specular and forward scatter
 };
 
+// The blur kernels of the subsurface approximation. All share the texture-space lighting, dilation and final
+// pass, and all take their per-channel size from RenderSettings::profile and the character's stretch map
+// (millimetres per texel), times the blur-size map's artist scale (src/core/blur_kernel.h derives them).
+enum class BlurKernel : uint8_t {
+  // The talk's (Ruby demo) Poisson disc: blurTaps taps in one pass, disc radius per channel matched to the
+  // profile's mean scattering radius, the disc stretched per texel into the ellipse that is round on the
+  // skin.
+  PoissonDisc,
+  // d'Eon & Luebke (GPU Gems 3 ch. 14): the profile as a sum of Gaussians, each Gaussian reached from the
+  // previous one by a separable (horizontal, vertical) blur of the difference variance, 1D taps scaled per
+  // texel by the stretch map, the weighted sum accumulated per channel. Two compute passes per Gaussian.
+  SeparableSumOfGaussians,
+  // The cheap variant: one separable Gaussian per channel with the profile's mean scattering radius. Two
+  // compute passes.
+  SeparableGaussian,
+};
+inline constexpr uint32_t kBlurKernelCount = 3;
+// "poisson-disc", "separable-sum-of-gaussians", "separable-gaussian"; "unknown" outside the enum.
+const char* blurKernelName(BlurKernel kernel);
+
 // Every switch a host may want to flip per frame. Features switched off are not recorded and their shader
 // code is compiled out.
 struct RenderSettings {
@@ -30,13 +51,15 @@ struct RenderSettings {
   // Subsurface approximation: dilation and the grow-able Poisson-disc blur of the light texture.
   bool dilation = true;
   bool blur = true;
-  uint32_t blurTaps = 16;          // 8, 16, 32 or 64
-  float blurRadiusTexels = 12.0f;  // red radius at blur size 1, in light-texture texels
-  // Red widest, blue narrowest: skin's diffuse transport lengths 3.67, 1.37, 0.68 mm (Jensen et al. 2001,
-  // Skin1).
-  glm::vec3 blurChannelScale{1.0f, 0.37f, 0.19f};
-  // Compute is the default: on an NVIDIA H100 it ran the blur 17-31x faster than the fragment version
-  // (docs/performance.md); both produce the same texels.
+  // The diffusion profile the blur follows (validated with validateProfile): its per-channel radii, in
+  // millimetres on the skin, become texels through each character's stretch map (CharacterDesc::
+  // millimetresPerUnit); the blur-size map scales them per texel on top.
+  DiffusionProfile profile = DiffusionProfile::sixGaussianSkin();
+  BlurKernel blurKernel = BlurKernel::PoissonDisc;
+  uint32_t blurTaps = 16;     // PoissonDisc: 8, 16, 32 or 64
+  uint32_t gaussianTaps = 7;  // separable kernels: taps per 1D pass, odd, 3..31 (d'Eon & Luebke use 7)
+  // Compute is the default: on an NVIDIA H100 it ran the Poisson blur 17-31x faster than the fragment
+  // version (docs/performance.md); both produce the same texels. The separable kernels are compute only.
   enum class BlurImplementation : uint8_t { Compute, Fragment };
   BlurImplementation blurImplementation = BlurImplementation::Compute;
   float forwardScatter = 0.0f;  // strength of the fresnel * V.L term; 0 switches it off

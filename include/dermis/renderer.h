@@ -31,6 +31,9 @@ struct CharacterDesc {
   uint32_t jointCount = 0;    // joints of the skin (ControlMesh::joints index them); 0 for a static mesh
   // Applied after skinning. glTF skinned meshes come out of skinning in world space: pass identity for them.
   glm::mat4 modelToWorld{1.0f};
+  // Millimetres of skin per world unit (model units times modelToWorld's scale): turns the mesh's stretch
+  // into the blur's millimetres per texel. glTF is metres, hence 1000; finite and > 0.
+  float millimetresPerUnit = 1000.0f;
   uint32_t lightTextureWidth = 1024;  // texels of the texture-space light texture
   uint32_t lightTextureHeight = 1024;
   Material material;  // every texture optional: see material.h for the defaults

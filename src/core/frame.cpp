@@ -45,18 +45,17 @@ Status checkSettings(const RenderSettings& s) {
                std::to_string(TextureLightPass::kMaxPcfTaps));
   if (!(s.faceShadowFactor >= 0.0f && s.faceShadowFactor <= 1.0f))
     return bad("faceShadowFactor must be in [0, 1]");
-  if (!(s.blurRadiusTexels >= 0.0f && s.blurRadiusTexels <= 4096.0f))
-    return bad("blurRadiusTexels must be in [0, 4096]");
-  for (int c = 0; c < 3; ++c)
-    if (!(s.blurChannelScale[c] >= 0.0f && s.blurChannelScale[c] <= 16.0f))
-      return bad("blurChannelScale components must be in [0, 16]");
+  if (s.blur) {
+    DERMIS_TRY(checkBlurSettings(s));
+  }
   if (!(s.forwardScatter >= 0.0f && std::isfinite(s.forwardScatter)))
     return bad("forwardScatter must be >= 0");
   return okStatus();
 }
 
 // The key light's view of a character: its world-space bounding sphere in the current pose. Bounding the cage
-// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per frame.
+// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per
+// frame.
 Result<BoundingSphere> characterBounds(const Character& c) {
   if (!c.geometry.isSkinned()) return boundingSphere(c.cagePositions, c.modelToWorld);
   DERMIS_ASSIGN_OR_RETURN(SkinnedVertices skinned,
@@ -128,11 +127,6 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
   }
   PassTimer timer(list, timing);
   const Light* key = settings.shadows ? keyLight(lights) : nullptr;
-  const float maxRadius =
-      settings.blur
-          ? settings.blurRadiusTexels * std::max({settings.blurChannelScale.x, settings.blurChannelScale.y,
-                                                  settings.blurChannelScale.z, 0.0f})
-          : 0.0f;
 
   bool firstCharacter = true;
   for (auto& [id, c] : r.characters) {
@@ -187,6 +181,10 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
     DERMIS_TRY(r.textureLight.prepare(device, r.shaders, TextureLightPass::featuresOf(light)));
     timer.run("texture_light", [&] { r.textureLight.record(list, light); });
 
+    BlurFrame blurFrame;  // the blur's kernel and the dilation band it needs (core/character_blur.h)
+    if (settings.blur) {
+      DERMIS_ASSIGN_OR_RETURN(blurFrame, r.blur.prepare(device, r.shaders, c, settings));
+    }
     rhi::TextureHandle diffuse = c.light.get();
     c.frameHadDilation = settings.dilation;
     if (settings.dilation) {
@@ -196,22 +194,13 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
         DERMIS_ASSIGN_OR_RETURN(c.seeds,
                                 DilationPass::createSeedBuffers(device, c.lightWidth, c.lightHeight, c.name));
       }
-      DilationPass::Inputs dilate{diffuse,
-                                  c.dilated.get(),
-                                  c.seeds.ping.get(),
-                                  c.seeds.pong.get(),
-                                  c.lightWidth,
-                                  c.lightHeight,
-                                  uint32_t(std::ceil(maxRadius)) + 2};
+      DilationPass::Inputs dilate{diffuse,      c.dilated.get(), c.seeds.ping.get(),  c.seeds.pong.get(),
+                                  c.lightWidth, c.lightHeight,   blurFrame.bandTexels};
       timer.run("dilation", [&] { r.dilation.record(list, dilate); });
       diffuse = c.dilated.get();
     }
     c.frameHadBlur = settings.blur;
     if (settings.blur) {
-      const bool fragment = settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
-      DERMIS_ASSIGN_OR_RETURN(
-          const BlurPass* blur,
-          r.blurPass(fragment ? BlurPass::Variant::Fragment : BlurPass::Variant::Compute, settings.blurTaps));
       if (!c.blurred) {
         // Both usages, so switching the implementation between frames needs no reallocation.
         DERMIS_ASSIGN_OR_RETURN(
@@ -219,9 +208,14 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
             lightLikeTexture(device, c, rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,
                              ".blurred"));
       }
-      BlurPass::Inputs inputs{diffuse,       c.blurred.get(),           c.lightWidth,
-                              c.lightHeight, settings.blurRadiusTexels, settings.blurChannelScale};
-      timer.run("blur", [&] { blur->record(list, inputs); });
+      if (blurFrame.stretchNeeded)
+        timer.run("stretch",
+                  [&] { r.blur.recordStretch(list, r.dilation, c, blurFrame, settings.dilation); });
+      Status blurred = okStatus();
+      timer.run("blur", [&] {
+        blurred = r.blur.record(list, device, r.shaders, c, settings, blurFrame, diffuse, settings.dilation);
+      });
+      DERMIS_TRY(blurred);
       diffuse = c.blurred.get();
     }
 

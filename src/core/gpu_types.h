@@ -1,5 +1,5 @@
-// CPU mirrors of the std140/std430 blocks in shaders/include/dermis/*.glsl. Layouts are asserted, so a change on
-// one side without the other fails to compile.
+// CPU mirrors of the std140/std430 blocks in shaders/include/dermis/*.glsl. Layouts are asserted, so a change
+// on one side without the other fails to compile.
 #pragma once
 
 #include <cstdint>
@@ -51,7 +51,8 @@ struct TextureLightUniforms {
   glm::mat4 shadowViewProjection;  // world to the key light's clip space
   glm::vec4 cameraPosition;        // xyz world position (forward scatter)
   glm::vec4 scatter;               // x strength, y Fresnel reflectance at normal incidence
-  glm::vec4 shadow;  // x world texel size per clip w, y normal offset (texels), z depth bias, w face shadow factor
+  glm::vec4
+      shadow;  // x world texel size per clip w, y normal offset (texels), z depth bias, w face shadow factor
   glm::vec4 shadowFilter;  // x PCF disc radius in shadow-map uv
   glm::vec4 blurSize;      // x scale of the blur-size map
   glm::ivec4 options;      // x key light index
@@ -79,7 +80,8 @@ static_assert(sizeof(FinalUniforms) == 352);
 
 // DilationParams in shaders/dilate_*.comp.
 struct DilationUniforms {
-  glm::uvec4 sizeAndStep;  // x, y: texture size; z: the round's step (dilate_jump), the fill radius (dilate_resolve)
+  glm::uvec4
+      sizeAndStep;  // x, y: texture size; z: the round's step (dilate_jump), the fill radius (dilate_resolve)
 };
 static_assert(sizeof(DilationUniforms) == 16);
 
@@ -90,5 +92,15 @@ struct BlurUniforms {
   glm::vec4 taps[64];  // DERMIS_BLUR_MAX_TAPS (= kMaxPoissonTaps): xy offset in the unit disc, z weight
 };
 static_assert(sizeof(BlurUniforms) == 1056);
+
+// DermisGaussianParams in shaders/include/dermis/gaussian_blur.glsl.
+struct GaussianBlurUniforms {
+  glm::vec4 sigmaMm;   // xyz: sigma of the pass per channel, mm at blur size 1
+  glm::vec4 weight;    // xyz: weight of the step's result in the output
+  glm::vec4 identity;  // xyz: weight of the unblurred light
+  glm::ivec4 size;     // x, y: texture size; z: taps; w: direction (0 along u, 1 along v)
+  glm::ivec4 mode;     // x: accumulation (0 none, 1 init, 2 add)
+};
+static_assert(sizeof(GaussianBlurUniforms) == 80);
 
 }  // namespace dermis::gpu

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/renderer_impl.h"
+#include "passes/stretch_pass.h"
 
 namespace dermis {
 
@@ -24,16 +25,6 @@ Result<const Character*> Renderer::Impl::find(CharacterId id) const {
   return character;
 }
 
-Result<const BlurPass*> Renderer::Impl::blurPass(BlurPass::Variant variant, uint32_t taps) {
-  const uint32_t key = uint32_t(variant) << 16 | taps;
-  if (auto it = blurPasses.find(key); it != blurPasses.end()) return &it->second;
-  BlurPass::Options options;
-  options.variant = variant;
-  options.taps = taps;
-  DERMIS_ASSIGN_OR_RETURN(BlurPass pass, BlurPass::create(*device, shaders, options));
-  return &blurPasses.emplace(key, std::move(pass)).first->second;
-}
-
 Result<const FinalPass*> Renderer::Impl::finalPass(const FinalPass::Config& config) {
   const uint32_t key = uint32_t(config.output) | uint32_t(config.specular) << 2 |
                        uint32_t(config.normalMap) << 3 | uint32_t(config.cullBackFaces) << 4;
@@ -52,6 +43,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(rhi::Device& device, const Re
   DERMIS_ASSIGN_OR_RETURN(impl->refine, RefinePass::create(device, impl->shaders));
   DERMIS_ASSIGN_OR_RETURN(impl->shadow, ShadowPass::create(device, impl->shaders));
   DERMIS_ASSIGN_OR_RETURN(impl->dilation, DilationPass::create(device, impl->shaders));
+  DERMIS_ASSIGN_OR_RETURN(impl->blur, BlurStep::create(device, impl->shaders));
   for (TimingFrame& frame : impl->timing) {
     DERMIS_ASSIGN_OR_RETURN(frame.pool, rhi::own(device, device.createTimestampPool(2 * kMaxTimedPasses)));
   }
@@ -67,12 +59,19 @@ Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
                            "character '" + desc.name + "': light texture extent " + std::to_string(extent) +
                                " is outside 1.." + std::to_string(maxSize));
   DERMIS_TRY(validate(desc.material, device.info()));
+  if (!(std::isfinite(desc.millimetresPerUnit) && desc.millimetresPerUnit > 0.0f))
+    return makeError(ErrorCode::InvalidArgument, MessageId::KernelMillimetresPerUnit,
+                     "character '" + desc.name + "': millimetresPerUnit must be finite and > 0 (glTF: 1000)");
   Character character;
   character.name = desc.name;
   character.modelToWorld = desc.modelToWorld;
   DERMIS_ASSIGN_OR_RETURN(character.geometry, CharacterGeometry::create(device, desc.cage, desc.subdivision,
                                                                         desc.jointCount, desc.name));
   DERMIS_ASSIGN_OR_RETURN(character.material, GpuMaterial::upload(device, desc.material));
+  character.millimetresPerUnit = desc.millimetresPerUnit;
+  character.finestMmPerTexelModel =
+      StretchPass::finestMmPerTexel(character.geometry.restMesh(), desc.millimetresPerUnit,
+                                    desc.lightTextureWidth, desc.lightTextureHeight);
   character.cagePositions = desc.cage.positions;
   character.cageJoints = desc.cage.joints;
   character.cageWeights = desc.cage.weights;
@@ -104,6 +103,7 @@ Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
       if (!std::isfinite(modelToWorld[c][r]))
         return rendererError(MessageId::RendererSettings,
                              "character '" + character->name + "': transform is not finite");
+  if (modelToWorld != character->modelToWorld) character->stretchStale = true;
   character->modelToWorld = modelToWorld;
   return okStatus();
 }
@@ -123,6 +123,7 @@ Status Renderer::setJointMatrices(CharacterId id, std::span<const glm::mat4> joi
               MessageId::RendererSettings,
               "character '" + character->name + "': joint matrix " + std::to_string(j) + " is not finite");
   character->jointMatrices.assign(jointMatrices.begin(), jointMatrices.end());
+  character->stretchStale = true;  // a new pose stretches the skin differently
   return okStatus();
 }
 

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/character.h"
+#include "core/character_blur.h"
 #include "core/shader_cache.h"
 #include "dermis/renderer.h"
-#include "passes/blur_pass.h"
 #include "passes/dilation_pass.h"
 #include "passes/final_pass.h"
 #include "passes/refine_pass.h"
@@ -38,8 +38,8 @@ struct Renderer::Impl {
   RefinePass refine;
   ShadowPass shadow;
   DilationPass dilation;
+  BlurStep blur;  // every blur kernel and the stretch map (core/character_blur.h)
   // Passes whose pipelines depend on settings, created the first time a frame asks for that configuration.
-  std::map<uint32_t, BlurPass> blurPasses;    // key: blurKey()
   std::map<uint32_t, FinalPass> finalPasses;  // key: finalKey()
   std::map<uint32_t, Character> characters;
   uint32_t nextId = 1;
@@ -52,7 +52,6 @@ struct Renderer::Impl {
 
   Result<Character*> find(CharacterId id);
   Result<const Character*> find(CharacterId id) const;
-  Result<const BlurPass*> blurPass(BlurPass::Variant variant, uint32_t taps);
   Result<const FinalPass*> finalPass(const FinalPass::Config& config);
 };
 

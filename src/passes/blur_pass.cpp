@@ -9,7 +9,7 @@
 namespace dermis {
 namespace {
 
-enum Binding : uint32_t { kParams = 0, kSource = 1, kTarget = 2 };
+enum Binding : uint32_t { kParams = 0, kSource = 1, kTarget = 2, kStretch = 3 };
 constexpr uint32_t kTile = 8;  // local_size_x and _y of blur.comp
 static_assert(sizeof(gpu::BlurUniforms::taps) / sizeof(glm::vec4) == kMaxPoissonTaps);
 
@@ -21,7 +21,8 @@ Result<rhi::OwnedPipeline> createFragmentPipeline(rhi::Device& device, ShaderCac
   desc.fragmentShader = fragment;
   desc.colorFormats = {rhi::Format::RGBA16F};
   desc.bindings = {{kParams, rhi::BindingType::UniformBuffer, rhi::StageFlags::Fragment},
-                   {kSource, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment}};
+                   {kSource, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment},
+                   {kStretch, rhi::BindingType::SampledTexture, rhi::StageFlags::Fragment}};
   desc.debugName = "dermis.blur.frag";
   return rhi::own(device, device.createGraphicsPipeline(desc));
 }
@@ -45,7 +46,8 @@ Result<BlurPass> BlurPass::create(rhi::Device& device, ShaderCache& shaders, con
     DERMIS_ASSIGN_OR_RETURN(pass.pipeline_, createComputePipeline(device, shaders, "blur.comp",
                                                                   {{kParams, BindingType::UniformBuffer},
                                                                    {kSource, BindingType::SampledTexture},
-                                                                   {kTarget, BindingType::StorageTexture}}));
+                                                                   {kTarget, BindingType::StorageTexture},
+                                                                   {kStretch, BindingType::SampledTexture}}));
   } else {
     DERMIS_ASSIGN_OR_RETURN(pass.pipeline_, createFragmentPipeline(device, shaders));
   }
@@ -60,13 +62,15 @@ Result<BlurPass> BlurPass::create(rhi::Device& device, ShaderCache& shaders, con
 
 void BlurPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   gpu::BlurUniforms uniforms = table_;
-  const float maxRadius = std::max(inputs.maxRadiusTexels, 0.0f);  // NaN included
-  uniforms.radius = glm::vec4(maxRadius * inputs.channelScale, maxRadius);
+  glm::vec3 radius;
+  for (int c = 0; c < 3; ++c) radius[c] = std::max(inputs.radiusMm[c], 0.0f);  // NaN included
+  uniforms.radius = glm::vec4(radius, std::max({radius.x, radius.y, radius.z}));
   uniforms.options.x = int(inputs.width);
   uniforms.options.y = int(inputs.height);
 
   rhi::ScopedDebugLabel label(list, "dermis.blur");
   list.transition(inputs.source, rhi::ResourceState::ShaderRead);
+  list.transition(inputs.stretch, rhi::ResourceState::ShaderRead);
   if (options_.variant == Variant::Compute)
     recordCompute(list, inputs, uniforms);
   else
@@ -80,6 +84,7 @@ void BlurPass::recordCompute(rhi::CommandList& list, const Inputs& inputs,
   list.bindPipeline(pipeline_.get());
   list.pushUniforms(kParams, uniforms);
   list.bindTexture(kSource, inputs.source, sampler_.get());
+  list.bindTexture(kStretch, inputs.stretch, sampler_.get());
   list.bindStorageTexture(kTarget, inputs.target);
   list.dispatch((inputs.width + kTile - 1) / kTile, (inputs.height + kTile - 1) / kTile);
 }
@@ -96,6 +101,7 @@ void BlurPass::recordFragment(rhi::CommandList& list, const Inputs& inputs,
   list.bindPipeline(pipeline_.get());
   list.pushUniforms(kParams, uniforms);
   list.bindTexture(kSource, inputs.source, sampler_.get());
+  list.bindTexture(kStretch, inputs.stretch, sampler_.get());
   list.draw(3);
   list.endRenderPass();
 }

@@ -1,8 +1,9 @@
-// The grow-able Poisson-disc blur of ATI's Ruby demo (texture-space lighting, GDC 2004): each texel of the
-// dilated light texture averages Poisson-disc taps over a disc whose size is read per texel from the light's
-// alpha (the blur size, scaled upstream by the artist's blur-size map), with a wider disc for red than for
-// green and blue. The kernel is shaders/include/dermis/blur.glsl; see there for the tap, weight and drop
-// rules.
+// The grow-able Poisson-disc blur of ATI's Ruby demo (texture-space lighting, GDC 2004),
+// BlurKernel::PoissonDisc: each texel of the dilated light texture averages Poisson-disc taps over a disc of
+// a radius per channel in millimetres on the skin (poissonDiscRadiiMm: the profile's mean scattering radius),
+// made into texels by the stretch map and scaled per texel by the light's alpha (the blur size, the artist's
+// blur-size map). The kernel is shaders/include/dermis/blur.glsl; see there for the tap, weight and drop
+// rules. Cost: one pass of `taps` x 3 channels x 2 gathers per texel; no scratch.
 //
 // Two variants give the same values (within half-float rounding): compute (imageStore into a storage texture)
 // and fragment (a full-screen triangle into a render target). The renderer keeps whichever is faster on its
@@ -31,18 +32,14 @@ class BlurPass {
   // An unsupported tap count is a RendererSettings error.
   static Result<BlurPass> create(rhi::Device& device, ShaderCache& shaders, const Options& options);
 
-  // Disc radius per channel relative to red. Skin's diffuse transport length 1 / sigma_tr, sigma_tr =
-  // sqrt(3 sigma_a (sigma_a + sigma_s')), from the measured Skin1 coefficients of Jensen et al., "A Practical
-  // Model for Subsurface Light Transport" (SIGGRAPH 2001): 3.67, 1.37 and 0.68 mm for red, green and blue.
-  static constexpr float kSkinChannelScale[3] = {1.0f, 0.37f, 0.19f};
-
   struct Inputs {
     rhi::TextureHandle source;  // the dilated light texture: RGBA16F, Sampled usage
     // RGBA16F, width x height, not `source`: Storage usage for Variant::Compute, RenderTarget for Fragment.
     rhi::TextureHandle target;
     uint32_t width = 0, height = 0;
-    float maxRadiusTexels = 0.0f;  // red's disc radius at blur size (alpha) 1; negative counts as 0
-    glm::vec3 channelScale{kSkinChannelScale[0], kSkinChannelScale[1], kSkinChannelScale[2]};  // each >= 0
+    // StretchPass's map, dilated like `source` (mm per texel along u, v; alpha 0: no blur), Sampled usage.
+    rhi::TextureHandle stretch;
+    glm::vec3 radiusMm{0.0f};  // disc radius per channel at blur size (alpha) 1; negative or NaN counts as 0
   };
 
   // Reads `source` in ShaderRead; leaves `target` in ShaderRead.

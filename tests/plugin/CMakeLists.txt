@@ -45,7 +45,7 @@ if(TARGET dermis::import)
 endif()
 
 # Dilation and Poisson-disc blur passes against their CPU references. They use the passes' classes directly.
-add_library(dermis_blur_test_support STATIC blur_reference.cpp light_texture_support.cpp)
+add_library(dermis_blur_test_support STATIC blur_reference.cpp gaussian_blur_reference.cpp light_texture_support.cpp)
 target_include_directories(dermis_blur_test_support PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_test_support)
 dermis_set_warnings(dermis_blur_test_support)
@@ -81,3 +81,14 @@ dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
 dermis_add_test(dermis_diffusion_profile_tests LABEL unit
   SOURCES diffusion_profile_test.cpp
   LIBRARIES dermis::dermis)
+
+# The blur kernels' sizes from diffusion profiles and the stretch map's CPU side. Uses internal headers.
+dermis_add_test(dermis_blur_kernel_tests LABEL unit
+  SOURCES blur_kernel_test.cpp
+  LIBRARIES dermis::dermis)
+target_include_directories(dermis_blur_kernel_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
+# The separable Gaussian kernels and the stretch map on OpenGL against their CPU references.
+dermis_add_test(dermis_gaussian_blur_gl_tests LABEL gl
+  SOURCES gaussian_blur_gl_test.cpp stretch_gl_test.cpp
+  LIBRARIES dermis_blur_test_support)

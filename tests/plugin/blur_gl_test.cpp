@@ -21,6 +21,8 @@ using BlurPassGl = LightTextureGl;
 // half floats) over float arithmetic (below 1e-5 relative), and a floor for values near zero.
 constexpr double kRelativeTolerance = 1.0 / 1024.0 + 1e-5;
 constexpr double kAbsoluteTolerance = 1e-6;
+// Red widest, blue narrowest, as skin scatters (Jensen et al. 2001, Skin1: 3.67, 1.37, 0.68 mm).
+const glm::vec3 kSkinChannelScale{1.0f, 0.37f, 0.19f};
 
 const char* name(Variant variant) {
   return variant == Variant::Compute ? "compute" : "fragment";
@@ -150,10 +152,7 @@ TEST_P(BlurVariants, DeltaInputGivesTheKernelBack) {
   for (size_t i = 0; i < rgba.size() / 4; ++i) rgba[i * 4 + 3] = 1.0f;
   for (int c = 0; c < 3; ++c) rgba[(size_t(kCentre) * kSize + kCentre) * 4 + size_t(c)] = 1.0f;
   rhi::OwnedTexture source = createTexture(kSize, kSize, rgba, "delta");
-  const BlurSettings settings{kRadius,
-                              glm::vec3(BlurPass::kSkinChannelScale[0], BlurPass::kSkinChannelScale[1],
-                                        BlurPass::kSkinChannelScale[2]),
-                              32, false};
+  const BlurSettings settings{kRadius, kSkinChannelScale, 32, false};
   const TexturePixels input = read(source.get(), kSize, kSize);
   const TexturePixels out = read(blur({GetParam(), settings.taps, settings.rotate}, source.get(), kSize,
                                       kSize, settings.maxRadiusTexels, settings.channelScale)
@@ -203,10 +202,7 @@ TEST_P(BlurHead, MatchesTheCpuReferenceEveryTexel) {
   rhi::OwnedTexture source = createTexture(HeadLight::kWidth, HeadLight::kHeight, light.values, "head");
   rhi::OwnedTexture dilated = dilate(source.get(), HeadLight::kWidth, HeadLight::kHeight, HeadLight::kBand);
   const TexturePixels input = read(dilated.get(), HeadLight::kWidth, HeadLight::kHeight);
-  const BlurSettings settings{HeadLight::kRadius,
-                              glm::vec3(BlurPass::kSkinChannelScale[0], BlurPass::kSkinChannelScale[1],
-                                        BlurPass::kSkinChannelScale[2]),
-                              taps, rotate};
+  const BlurSettings settings{HeadLight::kRadius, kSkinChannelScale, taps, rotate};
   const TexturePixels out = read(blur({variant, taps, rotate}, dilated.get(), HeadLight::kWidth,
                                       HeadLight::kHeight, settings.maxRadiusTexels, settings.channelScale)
                                      .get(),
@@ -236,8 +232,7 @@ TEST_F(BlurPassGl, ComputeAndFragmentAgree) {
   const TexturePixels light = headLightWithBlurSizes(HeadLight::kWidth, HeadLight::kHeight);
   rhi::OwnedTexture source = createTexture(HeadLight::kWidth, HeadLight::kHeight, light.values, "head");
   rhi::OwnedTexture dilated = dilate(source.get(), HeadLight::kWidth, HeadLight::kHeight, HeadLight::kBand);
-  const glm::vec3 scale(BlurPass::kSkinChannelScale[0], BlurPass::kSkinChannelScale[1],
-                        BlurPass::kSkinChannelScale[2]);
+  const glm::vec3 scale = kSkinChannelScale;
   const TexturePixels compute = read(blur({Variant::Compute, 32, true}, dilated.get(), HeadLight::kWidth,
                                           HeadLight::kHeight, HeadLight::kRadius, scale)
                                          .get(),

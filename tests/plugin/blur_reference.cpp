@@ -130,14 +130,24 @@ std::vector<ReferenceBlurTexel> referenceBlur(const TexturePixels& dilated, cons
       ReferenceBlurTexel& result = out[size_t(y) * dilated.width + size_t(x)];
       const glm::dvec4 centre = texels.at(x, y);
       result.value = centre;
-      if (!(centre.w * maxRadius >= 1e-6)) continue;
+      if (!(centre.w * maxRadius *
+                std::max({settings.channelScale.x, settings.channelScale.y, settings.channelScale.z}) >=
+            1e-6))
+        continue;
+      glm::dvec2 texelsPerMm(1.0);
+      if (settings.stretch) {
+        const float* s = &settings.stretch->values[(size_t(y) * dilated.width + size_t(x)) * 4];
+        if (!(s[3] > 0.0f)) continue;
+        texelsPerMm = 1.0 / glm::max(glm::dvec2(s[0], s[1]), glm::dvec2(1e-3));
+      }
       const glm::dvec2 rotate = settings.rotate ? rotation(x, y) : glm::dvec2(1.0, 0.0);
       const glm::dvec2 centrePosition(x + 0.5, y + 0.5);
       const glm::dvec3 radius = centre.w * maxRadius * glm::dvec3(settings.channelScale);
       glm::dvec3 sum(0.0), weightSum(0.0);
       for (const PoissonTap& tap : taps) {
         const glm::dvec2 d(tap.offset);
-        const glm::dvec2 offset(rotate.x * d.x - rotate.y * d.y, rotate.y * d.x + rotate.x * d.y);
+        const glm::dvec2 offset =
+            glm::dvec2(rotate.x * d.x - rotate.y * d.y, rotate.y * d.x + rotate.x * d.y) * texelsPerMm;
         for (int c = 0; c < 3; ++c) {
           const glm::dvec2 position = centrePosition + radius[c] * offset;
           double value;

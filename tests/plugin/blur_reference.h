@@ -17,10 +17,11 @@ namespace dermis::test {
 std::vector<double> referenceChartDistance(const TexturePixels& light, double maxDistance);
 
 struct BlurSettings {
-  float maxRadiusTexels = 0.0f;
+  float maxRadiusTexels = 0.0f;  // mm on the stretch map (texels without one)
   glm::vec3 channelScale{1.0f};
   uint32_t taps = 16;
   bool rotate = true;
+  const TexturePixels* stretch = nullptr;  // mm per texel along u, v (alpha 0: no blur); null: 1 everywhere
 };
 
 struct ReferenceBlurTexel {

@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include "core/gpu_material.h"
 #include "core/shadow_fit.h"
@@ -127,6 +128,16 @@ Result<image::Image> render(rhi::Device& device, const Frame& frame) {
                           texture(device, size, size, TextureLightPass::kLightFormat,
                                   Usage::Storage | Usage::Sampled, "blurred"));
 
+  // The disc radius is set in texels here (from the mesh's mean texel density), so the stretch map is 1 mm
+  // per texel everywhere: the image stays the one the golden holds, independent of the stretch pass.
+  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedTexture stretch, texture(device, size, size, rhi::Format::RGBA16F,
+                                                             Usage::Sampled | Usage::CopyDst, "stretch"));
+  {
+    const uint16_t one = glm::packHalf1x16(1.0f), zero = glm::packHalf1x16(0.0f);
+    std::vector<uint16_t> texels(size_t(size) * size * 4, one);
+    for (size_t i = 2; i < texels.size(); i += 4) texels[i] = zero;
+    DERMIS_TRY(device.writeTexture(stretch.get(), 0, std::as_bytes(std::span(texels))));
+  }
   DERMIS_ASSIGN_OR_RETURN(
       FinalPass final,
       FinalPass::create(device, shaders, FinalPass::configFor(material, FinalPass::Output::ToneMappedSrgb)));
@@ -147,7 +158,9 @@ Result<image::Image> render(rhi::Device& device, const Frame& frame) {
   blurring.source = dilated.get();
   blurring.target = blurred.get();
   blurring.width = blurring.height = size;
-  blurring.maxRadiusTexels = radius;
+  blurring.stretch = stretch.get();
+  blurring.radiusMm =
+      radius * glm::vec3(1.0f, 0.37f, 0.19f);  // the per-channel scale the goldens were made with
   blur.record(*list, blurring);
   FinalPass::Inputs shading;
   shading.mesh = &mesh;

@@ -86,16 +86,38 @@ rhi::OwnedTexture LightTextureGl::dilate(rhi::TextureHandle source, uint32_t wid
   return target;
 }
 
+rhi::OwnedTexture LightTextureGl::constantStretch(uint32_t width, uint32_t height, float mmPerTexel) {
+  std::vector<float> rgba(size_t(width) * height * 4);
+  for (size_t i = 0; i < rgba.size(); i += 4) {
+    rgba[i] = rgba[i + 1] = mmPerTexel;
+    rgba[i + 2] = 0.0f;
+    rgba[i + 3] = 1.0f;
+  }
+  return createTexture(width, height, rgba, "stretch");
+}
+
 rhi::OwnedTexture LightTextureGl::blur(const BlurPass::Options& options, rhi::TextureHandle source,
                                        uint32_t width, uint32_t height, float maxRadiusTexels,
-                                       const glm::vec3& channelScale) {
+                                       const glm::vec3& channelScale, rhi::TextureHandle stretch) {
+  rhi::OwnedTexture unitStretch;
+  if (stretch.isNull()) {
+    unitStretch = constantStretch(width, height, 1.0f);
+    stretch = unitStretch.get();
+  }
   rhi::OwnedTexture target = createTexture(width, height, {}, "blurred");
   auto pass = BlurPass::create(device(), *shaders, options);
   EXPECT_TRUE(pass.ok()) << pass.error().describe();
   if (!pass.ok()) return target;
   auto list = device().createCommandList();
   EXPECT_TRUE(list.ok());
-  pass->record(*list.value(), {source, target.get(), width, height, maxRadiusTexels, channelScale});
+  BlurPass::Inputs inputs;
+  inputs.source = source;
+  inputs.target = target.get();
+  inputs.width = width;
+  inputs.height = height;
+  inputs.stretch = stretch;
+  inputs.radiusMm = maxRadiusTexels * channelScale;
+  pass->record(*list.value(), inputs);
   auto submitted = device().submit(*list.value());
   EXPECT_TRUE(submitted.ok()) << submitted.error().describe();
   return target;

@@ -33,9 +33,14 @@ struct LightTextureGl : ::testing::Test {
 
   // DilationPass from `source` into a new (poisoned) texture.
   rhi::OwnedTexture dilate(rhi::TextureHandle source, uint32_t width, uint32_t height, uint32_t bandTexels);
-  // BlurPass with `options` from `source` into a new (poisoned) texture.
+  // A stretch map of `mmPerTexel` along u and v on every texel (all covered).
+  rhi::OwnedTexture constantStretch(uint32_t width, uint32_t height, float mmPerTexel);
+  // BlurPass with `options` from `source` into a new (poisoned) texture: red's disc radius maxRadiusTexels
+  // times channelScale per channel, in mm on a `stretch` map (null: 1 mm per texel everywhere, so mm are
+  // texels).
   rhi::OwnedTexture blur(const BlurPass::Options& options, rhi::TextureHandle source, uint32_t width,
-                         uint32_t height, float maxRadiusTexels, const glm::vec3& channelScale);
+                         uint32_t height, float maxRadiusTexels, const glm::vec3& channelScale,
+                         rhi::TextureHandle stretch = {});
 
   // The default head cage lit by a key, a point and a rim light into width x height texture space
   // (TextureLightPass), read back, with covered texels' alpha replaced by a smooth blur-size pattern in

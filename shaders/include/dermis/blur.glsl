@@ -7,7 +7,7 @@
 #define DERMIS_BLUR_MAX_TAPS 64
 
 struct DermisBlurParams {
-  vec4 radius;  // xyz: disc radius in texels per channel at alpha 1 (max radius x channel scale); w: max radius
+  vec4 radius;  // xyz: disc radius per channel in mm on the skin at alpha 1; w: the largest of them
   ivec4 size;   // xy: texture size in texels; z: taps in use; w: 1 rotates the disc per texel
   vec4 taps[DERMIS_BLUR_MAX_TAPS];  // xy: offset in the unit disc (tap 0 is the centre); z: weight
 };
@@ -54,13 +54,19 @@ bool dermisCoveredBilinear(sampler2D light, vec2 position, vec2 size, int channe
   return dot(vec4(not(greaterThan(alphas, vec4(0.0)))), weights) == 0.0;
 }
 
-// The blurred light at `texel`. Channel c gathers its taps over a disc of radius alpha x params.radius[c] (alpha:
-// the per-texel blur size, so red, the widest, spreads farthest), rotated per texel when params.size.w is 1.
-// Weights are the taps' Gaussian falloff, renormalised per channel over the taps not dropped. A texel whose
-// alpha x max radius is below 1e-6 (uncovered texels included) is returned exactly; alpha is always kept.
-vec4 dermisPoissonBlur(sampler2D light, ivec2 texel, DermisBlurParams params) {
+// The blurred light at `texel`. Channel c gathers its taps over a disc of radius alpha x params.radius[c] mm
+// (alpha: the per-texel blur size, so red, the widest, spreads farthest), which the stretch map (mm per texel
+// along u and v) turns into an ellipse in texels that is round on the skin; rotated per texel when
+// params.size.w is 1. Weights are the taps' Gaussian falloff, renormalised per channel over the taps not
+// dropped. A texel whose alpha x max radius is below 1e-6 (uncovered texels included), or that has no stretch
+// (alpha 0: outside the dilation band), is returned exactly; alpha is always kept. Stretch is clamped to at
+// least DERMIS_BLUR_MIN_MM_PER_TEXEL, so a degenerate triangle gives a wide but finite disc.
+#define DERMIS_BLUR_MIN_MM_PER_TEXEL 1e-3
+vec4 dermisPoissonBlur(sampler2D light, sampler2D stretch, ivec2 texel, DermisBlurParams params) {
   vec4 centre = texelFetch(light, texel, 0);
-  if (!(centre.a * params.radius.w >= 1e-6)) return centre;
+  vec4 mmPerTexel = texelFetch(stretch, texel, 0);
+  if (!(centre.a * params.radius.w >= 1e-6) || !(mmPerTexel.a > 0.0)) return centre;
+  vec2 texelsPerMm = 1.0 / max(mmPerTexel.xy, vec2(DERMIS_BLUR_MIN_MM_PER_TEXEL));
   vec2 rotation = params.size.w != 0 ? dermisBlurRotation(texel) : vec2(1.0, 0.0);
   vec2 centrePosition = vec2(texel) + 0.5;
   vec3 radius = centre.a * params.radius.xyz;
@@ -70,6 +76,7 @@ vec4 dermisPoissonBlur(sampler2D light, ivec2 texel, DermisBlurParams params) {
   for (int i = 0; i < params.size.z; ++i) {
     vec4 tap = params.taps[i];
     vec2 offset = vec2(rotation.x * tap.x - rotation.y * tap.y, rotation.y * tap.x + rotation.x * tap.y);
+    offset *= texelsPerMm;
     for (int c = 0; c < 3; ++c) {
       float value;
       if (dermisCoveredBilinear(light, centrePosition + radius[c] * offset, size, c, value)) {
