@@ -1,5 +1,7 @@
 // Renderer::recordFrame on the mock RHI: the recorded stream holds the passes the settings ask for, in order,
 // with zero validation faults, and leaves out what they switch off.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -70,10 +72,63 @@ struct FrameOnMock : ::testing::Test {
 };
 
 TEST_F(FrameOnMock, FullFrameRecordsEveryPassInOrderWithoutFaults) {
+  // The first frame also makes the static character's stretch map (rasterised, then dilated); later frames
+  // reuse it.
+  const std::vector<std::string> first{"dermis.shadow",   "dermis.texture_light", "dermis.dilation",
+                                       "dermis.stretch",  "dermis.dilation",      "dermis.blur",
+                                       "dermis.final"};
+  EXPECT_EQ(recordFrame(RenderSettings{}), first);
   const std::vector<std::string> expected{"dermis.shadow", "dermis.texture_light", "dermis.dilation",
                                           "dermis.blur", "dermis.final"};
   EXPECT_EQ(recordFrame(RenderSettings{}), expected);
   EXPECT_TRUE(renderer->debugTexture(character, DebugView::ShadowMap).ok());
+}
+
+// Every kernel records without faults; the separable ones as the Gaussian chain. The stretch map is made
+// again only when the transform or the dilation band changes.
+TEST_F(FrameOnMock, EveryBlurKernelRecordsAndTheStretchMapIsRemadeOnlyWhenStale) {
+  RenderSettings settings;
+  settings.shadows = false;
+  ASSERT_FALSE(recordFrame(settings).empty());
+  auto count = [](const std::vector<std::string>& labels, const char* label) {
+    return std::count(labels.begin(), labels.end(), std::string(label));
+  };
+  for (BlurKernel kernel : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian,
+                            BlurKernel::PoissonDisc}) {
+    settings.blurKernel = kernel;
+    const std::vector<std::string> labels = recordFrame(settings);
+    const bool separable = kernel != BlurKernel::PoissonDisc;
+    EXPECT_EQ(count(labels, "dermis.gaussian_blur"), separable ? 1 : 0) << blurKernelName(kernel);
+    EXPECT_EQ(count(labels, "dermis.blur"), separable ? 0 : 1) << blurKernelName(kernel);
+  }
+  settings.blurKernel = BlurKernel::PoissonDisc;
+  EXPECT_EQ(count(recordFrame(settings), "dermis.stretch"), 0);
+  ASSERT_TRUE(renderer->setTransform(character, glm::mat4(1.0f)).ok());  // unchanged: still fresh
+  EXPECT_EQ(count(recordFrame(settings), "dermis.stretch"), 0);
+  ASSERT_TRUE(renderer->setTransform(character, glm::mat4(2.0f)).ok());
+  EXPECT_EQ(count(recordFrame(settings), "dermis.stretch"), 1);
+  settings.profile = DiffusionProfile::burley({2.0, 1.0, 0.5});  // a wider reach: a wider band
+  EXPECT_EQ(count(recordFrame(settings), "dermis.stretch"), 1);
+  // Bad settings are errors, before anything is recorded.
+  settings.gaussianTaps = 4;
+  settings.blurKernel = BlurKernel::SeparableGaussian;
+  auto list = device->createCommandList();
+  ASSERT_TRUE(list.ok());
+  const FrameTarget target{color.get(), rhi::Format::RGBA16F, depth.get(), 64, 64, true, glm::vec4(1)};
+  const Status status = renderer->recordFrame(*list.value(), Camera{}, {}, settings, target);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().id, uint32_t(MessageId::KernelSettings));
+}
+
+TEST_F(FrameOnMock, MillimetresPerUnitIsValidated) {
+  for (float bad : {0.0f, -1.0f, std::nanf(""), INFINITY}) {
+    CharacterDesc desc;
+    desc.cage = makeDefaultHeadCage();
+    desc.millimetresPerUnit = bad;
+    auto added = renderer->addCharacter(desc);
+    ASSERT_FALSE(added.ok());
+    EXPECT_EQ(added.error().id, uint32_t(MessageId::KernelMillimetresPerUnit));
+  }
 }
 
 TEST_F(FrameOnMock, SwitchedOffFeaturesAreNotRecordedAndTheShadowMapIsFreed) {
