@@ -228,6 +228,29 @@ INSTANTIATE_TEST_SUITE_P(
              "taps" + (std::get<2>(param.param) ? "" : "_unrotated");
     });
 
+// The disc in mm on a varying, anisotropic stretch map: an ellipse in texels, per texel, as the reference.
+TEST_P(BlurVariants, MatchesTheCpuReferenceOnAVaryingStretch) {
+  const TexturePixels light = headLightWithBlurSizes(HeadLight::kWidth, HeadLight::kHeight);
+  rhi::OwnedTexture source = createTexture(HeadLight::kWidth, HeadLight::kHeight, light.values, "head");
+  rhi::OwnedTexture dilated = dilate(source.get(), HeadLight::kWidth, HeadLight::kHeight, 16);
+  rhi::OwnedTexture stretch = createTexture(HeadLight::kWidth, HeadLight::kHeight,
+                                            varyingStretch(HeadLight::kWidth, HeadLight::kHeight), "stretch");
+  const TexturePixels input = read(dilated.get(), HeadLight::kWidth, HeadLight::kHeight);
+  const TexturePixels stretchPixels = read(stretch.get(), HeadLight::kWidth, HeadLight::kHeight);
+  const float radiusMm = 2.5f;  // 4 to 17 texels
+  BlurSettings settings{radiusMm, kSkinChannelScale, 16, true};
+  settings.stretch = &stretchPixels;
+  const TexturePixels out = read(blur({GetParam(), 16, true}, dilated.get(), HeadLight::kWidth,
+                                      HeadLight::kHeight, radiusMm, kSkinChannelScale, stretch.get())
+                                     .get(),
+                                 HeadLight::kWidth, HeadLight::kHeight);
+  const Comparison result = compare(input, out, referenceBlur(input, settings));
+  EXPECT_EQ(result.mismatches, 0u) << "max relative error " << result.maxRelativeError;
+  EXPECT_EQ(result.poisoned, 0u);
+  EXPECT_EQ(result.alphaChanged, 0u);
+  EXPECT_LT(result.ambiguous, result.compared / 1000);
+}
+
 TEST_F(BlurPassGl, ComputeAndFragmentAgree) {
   const TexturePixels light = headLightWithBlurSizes(HeadLight::kWidth, HeadLight::kHeight);
   rhi::OwnedTexture source = createTexture(HeadLight::kWidth, HeadLight::kHeight, light.values, "head");

@@ -90,22 +90,6 @@ std::vector<float> randomLight(uint32_t width, uint32_t height, uint32_t seed, b
   return rgba;
 }
 
-// A smooth, anisotropic stretch in [0.15, 0.6] mm per texel along u and [0.2, 0.5] along v, all covered.
-std::vector<float> varyingStretch(uint32_t width, uint32_t height) {
-  std::vector<float> rgba(size_t(width) * height * 4);
-  for (uint32_t y = 0; y < height; ++y) {
-    for (uint32_t x = 0; x < width; ++x) {
-      const double u = (x + 0.5) / width, v = (y + 0.5) / height;
-      float* s = &rgba[(size_t(y) * width + x) * 4];
-      s[0] = float(0.375 + 0.225 * std::sin(6.0 * u + 2.0 * v));
-      s[1] = float(0.35 + 0.15 * std::cos(5.0 * v - 3.0 * u));
-      s[2] = 0.0f;
-      s[3] = 1.0f;
-    }
-  }
-  return rgba;
-}
-
 SeparableKernel kernelFor(const DiffusionProfile& profile, BlurKernel kind, double finest) {
   auto kernel = separableKernel(profile, kind, finest);
   EXPECT_TRUE(kernel.ok()) << kernel.error().describe();

@@ -37,6 +37,21 @@ std::vector<Light> headLights() {
 
 }  // namespace
 
+std::vector<float> varyingStretch(uint32_t width, uint32_t height) {
+  std::vector<float> rgba(size_t(width) * height * 4);
+  for (uint32_t y = 0; y < height; ++y) {
+    for (uint32_t x = 0; x < width; ++x) {
+      const double u = (x + 0.5) / width, v = (y + 0.5) / height;
+      float* s = &rgba[(size_t(y) * width + x) * 4];
+      s[0] = float(0.375 + 0.225 * std::sin(6.0 * u + 2.0 * v));
+      s[1] = float(0.35 + 0.15 * std::cos(5.0 * v - 3.0 * u));
+      s[2] = 0.0f;
+      s[3] = 1.0f;
+    }
+  }
+  return rgba;
+}
+
 void LightTextureGl::SetUp() {
   auto created = egl::createHeadlessGlDevice();
   ASSERT_TRUE(created.ok()) << created.error().describe();

@@ -21,6 +21,10 @@ namespace dermis::test {
 // -7 is exact in half float, and no pass writes a negative value from the tests' non-negative inputs.
 inline constexpr float kPoison = -7.0f;
 
+// A smooth, anisotropic stretch map (rgba floats): [0.15, 0.6] mm per texel along u and [0.2, 0.5] along v,
+// every texel covered.
+std::vector<float> varyingStretch(uint32_t width, uint32_t height);
+
 struct LightTextureGl : ::testing::Test {
   void SetUp() override;
   rhi::Device& device() { return *gl.device; }

@@ -74,8 +74,8 @@ struct FrameOnMock : ::testing::Test {
 TEST_F(FrameOnMock, FullFrameRecordsEveryPassInOrderWithoutFaults) {
   // The first frame also makes the static character's stretch map (rasterised, then dilated); later frames
   // reuse it.
-  const std::vector<std::string> first{"dermis.shadow",   "dermis.texture_light", "dermis.dilation",
-                                       "dermis.stretch",  "dermis.dilation",      "dermis.blur",
+  const std::vector<std::string> first{"dermis.shadow",  "dermis.texture_light", "dermis.dilation",
+                                       "dermis.stretch", "dermis.dilation",      "dermis.blur",
                                        "dermis.final"};
   EXPECT_EQ(recordFrame(RenderSettings{}), first);
   const std::vector<std::string> expected{"dermis.shadow", "dermis.texture_light", "dermis.dilation",
@@ -93,8 +93,8 @@ TEST_F(FrameOnMock, EveryBlurKernelRecordsAndTheStretchMapIsRemadeOnlyWhenStale)
   auto count = [](const std::vector<std::string>& labels, const char* label) {
     return std::count(labels.begin(), labels.end(), std::string(label));
   };
-  for (BlurKernel kernel : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian,
-                            BlurKernel::PoissonDisc}) {
+  for (BlurKernel kernel :
+       {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian, BlurKernel::PoissonDisc}) {
     settings.blurKernel = kernel;
     const std::vector<std::string> labels = recordFrame(settings);
     const bool separable = kernel != BlurKernel::PoissonDisc;
