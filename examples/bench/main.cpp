@@ -1,7 +1,11 @@
-// dermis-bench: GPU time per pass of the embedded default head, across light-texture sizes, blur tap counts
-// and the compute and fragment blur. Times come from GPU timestamps; on llvmpipe they are meaningless, so
-// take figures from a real GPU. Links no image library, so it runs where only the GL driver is present.
+// dermis-bench: GPU time per pass of the embedded default head, across light-texture sizes, blur kernels
+// (the Poisson disc in compute and fragment, the separable Gaussian kernels), their tap counts, and the
+// stretch map's cost when a pose makes it stale every frame. Times come from GPU timestamps; on llvmpipe they
+// are meaningless, so take figures from a real GPU. Links no image library, so it runs where only the GL
+// driver is present.
+#include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -22,6 +26,7 @@ struct Options {
   uint32_t frames = 20;  // timed frames per configuration, after warm-up
   std::vector<uint32_t> sizes{512, 1024, 2048};
   std::vector<uint32_t> taps{8, 16, 32, 64};
+  std::vector<uint32_t> gaussianTaps{3, 7, 11};
   uint32_t image = 1024;
 };
 
@@ -48,10 +53,13 @@ Result<Options> parse(int argc, char** argv) {
     } else if (arg == "--taps") {
       DERMIS_TRY(number(value));
       o.taps = {value};
+    } else if (arg == "--gaussian-taps") {
+      DERMIS_TRY(number(value));
+      o.gaussianTaps = {value};
     } else {
-      return makeError(
-          ErrorCode::InvalidArgument, MessageId::RendererSettings,
-          "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N])");
+      return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
+                       "unknown option '" + arg +
+                           "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N])");
     }
   }
   return o;
@@ -61,16 +69,24 @@ Result<Options> parse(int argc, char** argv) {
 Result<std::map<std::string, double>> measure(rhi::Device& device, Renderer& renderer, const Camera& camera,
                                               const std::vector<Light>& lights,
                                               const RenderSettings& settings, const FrameTarget& target,
-                                              uint32_t frames) {
+                                              uint32_t frames, CharacterId id, bool newPoseEachFrame) {
   std::map<std::string, std::vector<double>> samples;
   for (uint32_t f = 0; f < frames + 3; ++f) {
+    // A transform that changes every frame makes the stretch map stale, as a skinned character's pose does.
+    if (newPoseEachFrame)
+      DERMIS_TRY(
+          renderer.setTransform(id, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1e-4f * (f % 2), 0.0f))));
     DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
     DERMIS_TRY(renderer.recordFrame(*list, camera, lights, settings, target));
+    const auto start = std::chrono::steady_clock::now();
     DERMIS_TRY(device.submit(*list));
     DERMIS_TRY(device.waitIdle());
+    const double wall =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer.lastTimings());
     if (f < 3) continue;  // warm-up: pipelines, allocations, clocks
     for (const PassTiming& t : timings) samples[t.pass].push_back(t.milliseconds);
+    samples["wall"].push_back(wall);  // submit to idle on the CPU clock: the only figure llvmpipe gives
   }
   std::map<std::string, double> medians;
   for (auto& [pass, values] : samples) {
@@ -102,8 +118,23 @@ Status run(const Options& options) {
   camera.view = glm::lookAt(camera.position, glm::vec3(0.0f, -0.01f, 0.0f), glm::vec3(0, 1, 0));
   camera.projection = glm::perspectiveRH_ZO(glm::radians(30.0f), 1.0f, 0.05f, 5.0f);
 
-  std::printf("%-6s %-9s %-5s %10s %10s %10s %10s %10s %10s\n", "size", "blur", "taps", "shadow", "light",
-              "dilation", "blur", "final", "total");
+  struct Config {
+    BlurKernel kernel;
+    RenderSettings::BlurImplementation implementation;
+    uint32_t taps;
+    bool newPoseEachFrame;
+  };
+  using Impl = RenderSettings::BlurImplementation;
+  std::vector<Config> configs;
+  for (Impl implementation : {Impl::Compute, Impl::Fragment})
+    for (uint32_t taps : options.taps)
+      configs.push_back({BlurKernel::PoissonDisc, implementation, taps, false});
+  for (BlurKernel kernel : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian})
+    for (uint32_t taps : options.gaussianTaps) configs.push_back({kernel, Impl::Compute, taps, false});
+  configs.push_back({BlurKernel::PoissonDisc, Impl::Compute, 16, true});  // the stretch map every frame
+
+  std::printf("%-6s %-27s %-9s %-5s %-5s %9s %9s %9s %9s %9s %9s %9s %9s\n", "size", "kernel", "impl", "taps",
+              "pose", "shadow", "light", "dilation", "stretch", "blur", "final", "total", "wall");
   for (uint32_t size : options.sizes) {
     DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
     CharacterDesc character;
@@ -111,26 +142,31 @@ Status run(const Options& options) {
     character.cage = makeDefaultHeadCage();
     character.material = material;
     character.lightTextureWidth = character.lightTextureHeight = size;
-    DERMIS_TRY(renderer->addCharacter(character));
-    for (auto implementation :
-         {RenderSettings::BlurImplementation::Compute, RenderSettings::BlurImplementation::Fragment}) {
-      for (uint32_t taps : options.taps) {
-        RenderSettings settings;
-        settings.timestamps = true;
-        settings.blurTaps = taps;
-        settings.blurImplementation = implementation;
-        DERMIS_ASSIGN_OR_RETURN(auto ms,
-                                measure(device, *renderer, camera, lights, settings, target, options.frames));
-        double total = 0;
-        for (auto& [pass, value] : ms) total += value;
-        std::printf("%-6u %-9s %-5u %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f\n", size,
-                    implementation == RenderSettings::BlurImplementation::Compute ? "compute" : "fragment",
-                    taps, ms["shadow"], ms["texture_light"], ms["dilation"], ms["blur"], ms["final"], total);
-        std::fflush(stdout);
-      }
+    DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(character));
+    for (const Config& config : configs) {
+      RenderSettings settings;
+      settings.timestamps = true;
+      settings.blurKernel = config.kernel;
+      settings.blurImplementation = config.implementation;
+      if (config.kernel == BlurKernel::PoissonDisc)
+        settings.blurTaps = config.taps;
+      else
+        settings.gaussianTaps = config.taps;
+      DERMIS_ASSIGN_OR_RETURN(auto ms, measure(device, *renderer, camera, lights, settings, target,
+                                               options.frames, id, config.newPoseEachFrame));
+      double total = 0;
+      for (auto& [pass, value] : ms)
+        if (pass != "wall") total += value;
+      std::printf("%-6u %-27s %-9s %-5u %-5s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.2f\n", size,
+                  blurKernelName(config.kernel),
+                  config.implementation == Impl::Compute ? "compute" : "fragment", config.taps,
+                  config.newPoseEachFrame ? "each" : "once", ms["shadow"], ms["texture_light"],
+                  ms["dilation"], ms["stretch"], ms["blur"], ms["final"], total, ms["wall"]);
+      std::fflush(stdout);
     }
   }
-  std::printf("(milliseconds, median of %u frames, GPU timestamps)\n", options.frames);
+  std::printf("(milliseconds, median of %u frames, GPU timestamps; wall: submit to idle, CPU clock)\n",
+              options.frames);
   return okStatus();
 }
 
