@@ -30,6 +30,14 @@ Status run(const render::Options& options) {
   const bool png = std::filesystem::path(options.out).extension() != ".exr";
   RenderSettings settings;
   settings.toneMap = png;
+  settings.blurKernel = options.kernel;
+  if (options.burley) settings.profile = DiffusionProfile::burleySkin();
+  if (options.taps != 0) {
+    if (options.kernel == BlurKernel::PoissonDisc)
+      settings.blurTaps = options.taps;
+    else
+      settings.gaussianTaps = options.taps;
+  }
   const rhi::Format colorFormat = png ? rhi::Format::RGBA8_SRGB : rhi::Format::RGBA16F;
   DERMIS_ASSIGN_OR_RETURN(
       rhi::OwnedTexture color,

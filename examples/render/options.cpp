@@ -14,6 +14,7 @@ using cli::parseUnsigned;
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
+         "                     [--kernel NAME] [--taps N] [--profile skin|burley]\n"
          "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
          "dermis-default.png\n"
@@ -25,9 +26,24 @@ const char* usage() {
          "head)\n"
          "  --material FILE    Dermis material sidecar for the scene (see include/dermis/import/gltf.h)\n"
          "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n"
+         "  --kernel NAME      blur kernel: poisson-disc (default), separable-sum-of-gaussians, "
+         "separable-gaussian\n"
+         "  --taps N           the kernel's taps: 8/16/32/64 (Poisson disc) or odd 3..31 per 1D pass\n"
+         "  --profile NAME     diffusion profile: skin (d'Eon's six Gaussians, default) or burley\n"
          "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs "
          "GPU\n"
          "                     time of skinning + refinement, instead of rendering\n";
+}
+
+Result<BlurKernel> parseKernel(const std::string& name) {
+  for (uint32_t k = 0; k < kBlurKernelCount; ++k)
+    if (name == blurKernelName(BlurKernel(k))) return BlurKernel(k);
+  return optionError("--kernel '" + name + "' is not a blur kernel");
+}
+
+Result<bool> parseProfileIsBurley(const std::string& name) {
+  if (name == "skin" || name == "burley") return name == "burley";
+  return optionError("--profile '" + name + "' is not skin or burley");
 }
 
 Result<Options> parseOptions(const std::vector<std::string>& args) {
@@ -65,6 +81,19 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       if (!parseUnsigned(size, options.lightTexture) || options.lightTexture < 16 ||
           options.lightTexture > 8192)
         return optionError("--light-texture '" + size + "' is not a whole number in 16..8192");
+    } else if (arg == "--kernel") {
+      // Read in place: a std::string copy out of value() trips GCC 12's maybe-uninitialized here.
+      if (i + 1 >= args.size()) return optionError(arg + " needs a value");
+      DERMIS_ASSIGN_OR_RETURN(options.kernel, parseKernel(args[++i]));
+    } else if (arg == "--taps") {
+      DERMIS_ASSIGN_OR_RETURN(std::string taps, value());
+      if (!parseUnsigned(taps, options.taps) || options.taps == 0)
+        return optionError("--taps '" + taps + "' is not a whole number > 0");
+    } else if (arg == "--profile") {
+      DERMIS_ASSIGN_OR_RETURN(std::string name, value());
+      if (name != "skin" && name != "burley")
+        return optionError("--profile '" + name + "' is not skin or burley");
+      options.burley = name == "burley";
     } else if (arg == "--time") {
       DERMIS_ASSIGN_OR_RETURN(std::string time, value());
       auto [ptr, ec] = std::from_chars(time.data(), time.data() + time.size(), options.time);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dermis/frame.h"
 #include "dermis/result.h"
 
 namespace dermis::render {
@@ -20,7 +21,10 @@ struct Options {
   bool flipUv = false;   // the asset's UVs have a bottom-left origin
   std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
   uint32_t lightTexture = 1024;  // light-texture texels per side
-  bool stats = false;            // print mesh sizes per level and skin + refine timings instead of rendering
+  BlurKernel kernel = BlurKernel::PoissonDisc;
+  bool burley = false;  // Burley's profile (burleySkin) instead of the six-Gaussian skin fit
+  uint32_t taps = 0;    // the kernel's taps (Poisson disc, or per 1D pass); 0: the settings' default
+  bool stats = false;   // print mesh sizes per level and skin + refine timings instead of rendering
   bool help = false;
 };
 
