@@ -53,13 +53,16 @@ Result<Options> parse(int argc, char** argv) {
     } else if (arg == "--taps") {
       DERMIS_TRY(number(value));
       o.taps = {value};
+    } else if (arg == "--image") {
+      DERMIS_TRY(number(o.image));
     } else if (arg == "--gaussian-taps") {
       DERMIS_TRY(number(value));
       o.gaussianTaps = {value};
     } else {
-      return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
-                       "unknown option '" + arg +
-                           "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N])");
+      return makeError(
+          ErrorCode::InvalidArgument, MessageId::RendererSettings,
+          "unknown option '" + arg +
+              "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N] [--image N])");
     }
   }
   return o;
@@ -123,6 +126,7 @@ Status run(const Options& options) {
     RenderSettings::BlurImplementation implementation;
     uint32_t taps;
     bool newPoseEachFrame;
+    bool blur = true;
   };
   using Impl = RenderSettings::BlurImplementation;
   std::vector<Config> configs;
@@ -132,6 +136,7 @@ Status run(const Options& options) {
   for (BlurKernel kernel : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian})
     for (uint32_t taps : options.gaussianTaps) configs.push_back({kernel, Impl::Compute, taps, false});
   configs.push_back({BlurKernel::PoissonDisc, Impl::Compute, 16, true});  // the stretch map every frame
+  configs.push_back({BlurKernel::PoissonDisc, Impl::Compute, 16, false, false});  // no blur: the baseline
 
   std::printf("%-6s %-27s %-9s %-5s %-5s %9s %9s %9s %9s %9s %9s %9s %9s\n", "size", "kernel", "impl", "taps",
               "pose", "shadow", "light", "dilation", "stretch", "blur", "final", "total", "wall");
@@ -148,6 +153,7 @@ Status run(const Options& options) {
       settings.timestamps = true;
       settings.blurKernel = config.kernel;
       settings.blurImplementation = config.implementation;
+      settings.blur = config.blur;
       if (config.kernel == BlurKernel::PoissonDisc)
         settings.blurTaps = config.taps;
       else
@@ -158,7 +164,7 @@ Status run(const Options& options) {
       for (auto& [pass, value] : ms)
         if (pass != "wall") total += value;
       std::printf("%-6u %-27s %-9s %-5u %-5s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.2f\n", size,
-                  blurKernelName(config.kernel),
+                  config.blur ? blurKernelName(config.kernel) : "none",
                   config.implementation == Impl::Compute ? "compute" : "fragment", config.taps,
                   config.newPoseEachFrame ? "each" : "once", ms["shadow"], ms["texture_light"],
                   ms["dilation"], ms["stretch"], ms["blur"], ms["final"], total, ms["wall"]);
