@@ -90,5 +90,5 @@ target_include_directories(dermis_blur_kernel_tests PRIVATE "${PROJECT_SOURCE_DI
 
 # The separable Gaussian kernels and the stretch map on OpenGL against their CPU references.
 dermis_add_test(dermis_gaussian_blur_gl_tests LABEL gl
-  SOURCES gaussian_blur_gl_test.cpp stretch_gl_test.cpp
+  SOURCES gaussian_blur_gl_test.cpp stretch_gl_test.cpp blur_kernels_frame_gl_test.cpp
   LIBRARIES dermis_blur_test_support)
