@@ -23,8 +23,9 @@ constexpr uint32_t kSize = 256;
 // separable kernels' 3 sigma over the head's finest texels at 256², rounded up.
 constexpr double kMarginTexels = 12.0;
 // A gather with a per-texel kernel size (stretch and blur size vary over the head) conserves energy only
-// approximately; measured within 0.6 % on this head.
-constexpr double kEnergyBound = 0.015;
+// approximately; measured within 0.05 % on this head (green and blue of the single Gaussian are sub-texel
+// at 256², so exactly 1).
+constexpr double kEnergyBound = 0.005;
 
 TEST(BlurKernelsFrameGl, EveryKernelConservesEnergyOnChartInteriors) {
   auto gl = egl::createHeadlessGlDevice();
