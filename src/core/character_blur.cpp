@@ -61,9 +61,11 @@ void BlurStep::recordStretch(rhi::CommandList& list, const DilationPass& dilatio
                              const BlurFrame& frame, bool dilate) const {
   stretch_.record(list, {&c.geometry.mesh(), c.modelToWorld, c.millimetresPerUnit, c.stretchRaw.get(),
                          c.lightWidth, c.lightHeight});
+  // The light's dilation this frame left each texel's nearest chart texel in the seed buffers, and the
+  // stretch map covers the same texels: resolving with those seeds is the whole dilation.
   if (dilate)
-    dilation.record(list, {c.stretchRaw.get(), c.stretch.get(), c.seeds.ping.get(), c.seeds.pong.get(),
-                           c.lightWidth, c.lightHeight, frame.bandTexels});
+    dilation.recordResolve(list, {c.stretchRaw.get(), c.stretch.get(), c.seeds.ping.get(), c.seeds.pong.get(),
+                                  c.lightWidth, c.lightHeight, frame.bandTexels});
   c.stretchStale = false;
   c.stretchBand = dilate ? frame.bandTexels : 0;
 }

@@ -34,8 +34,9 @@ class BlurStep {
   Result<BlurFrame> prepare(rhi::Device& device, ShaderCache& shaders, Character& c,
                             const RenderSettings& settings);
 
-  // Rasterises the stretch map and, when the frame dilates, dilates it with frame.bandTexels (the character's
-  // seed buffers must exist then). Leaves it in ShaderRead and marks it fresh.
+  // Rasterises the stretch map and, when the frame dilates, dilates it with frame.bandTexels by the seeds the
+  // light's dilation left this frame (DilationPass::recordResolve; call after it). Leaves it in ShaderRead
+  // and marks it fresh.
   void recordStretch(rhi::CommandList& list, const DilationPass& dilation, Character& c,
                      const BlurFrame& frame, bool dilate) const;
 

@@ -98,12 +98,29 @@ void DilationPass::record(rhi::CommandList& list, const Inputs& inputs) const {
     std::swap(current, next);
   }
 
+  recordResolveFrom(list, inputs, current);
+}
+
+void DilationPass::recordResolve(rhi::CommandList& list, const Inputs& inputs) const {
+  rhi::ScopedDebugLabel label(list, "dermis.dilation.resolve");
+  // record() ends its rounds in ping after an even number of rounds, in pong after an odd one.
+  uint32_t rounds = 0;
+  for (uint32_t step = firstStep(inputs.bandTexels, inputs.width, inputs.height); step > 0; step /= 2)
+    ++rounds;
+  list.transition(inputs.source, rhi::ResourceState::ShaderRead);
+  recordResolveFrom(list, inputs, rounds % 2 == 0 ? inputs.seedsPing : inputs.seedsPong);
+}
+
+void DilationPass::recordResolveFrom(rhi::CommandList& list, const Inputs& inputs,
+                                     rhi::BufferHandle seeds) const {
+  gpu::DilationUniforms uniforms{
+      {inputs.width, inputs.height, fillRadius(inputs.bandTexels, inputs.width, inputs.height), 0}};
+  list.transition(seeds, rhi::ResourceState::ShaderRead);
   list.transition(inputs.target, rhi::ResourceState::ShaderWrite);
   list.bindPipeline(resolve_.get());
-  uniforms.sizeAndStep.z = fillRadius(inputs.bandTexels, inputs.width, inputs.height);
   list.pushUniforms(kParams, uniforms);
   list.bindTexture(kFirst, inputs.source, sampler_.get());
-  list.bindStorageBuffer(kSecond, current);
+  list.bindStorageBuffer(kSecond, seeds);
   list.bindStorageTexture(kThird, inputs.target);
   dispatchTexels(list, inputs.width, inputs.height);
   list.transition(inputs.target, rhi::ResourceState::ShaderRead);

@@ -58,7 +58,15 @@ class DilationPass {
   // Leaves `target` and both seed buffers in ShaderRead; reads `source` in ShaderRead.
   void record(rhi::CommandList& list, const Inputs& inputs) const;
 
+  // Only the last step, with the seeds a record() of the same size and band left in the seed buffers: fills
+  // `target` from `source` by those nearest chart texels. For a texture with the same coverage as the one
+  // record() dilated (the stretch map and the light texture rasterise the same triangles), at the cost of one
+  // dispatch instead of the seed pass and every jump round.
+  void recordResolve(rhi::CommandList& list, const Inputs& inputs) const;
+
  private:
+  void recordResolveFrom(rhi::CommandList& list, const Inputs& inputs, rhi::BufferHandle seeds) const;
+
   rhi::OwnedPipeline seed_;
   rhi::OwnedPipeline jump_;
   rhi::OwnedPipeline resolve_;

@@ -72,10 +72,10 @@ struct FrameOnMock : ::testing::Test {
 };
 
 TEST_F(FrameOnMock, FullFrameRecordsEveryPassInOrderWithoutFaults) {
-  // The first frame also makes the static character's stretch map (rasterised, then dilated); later frames
-  // reuse it.
-  const std::vector<std::string> first{"dermis.shadow",  "dermis.texture_light", "dermis.dilation",
-                                       "dermis.stretch", "dermis.dilation",      "dermis.blur",
+  // The first frame also makes the static character's stretch map (rasterised, then dilated with the seeds
+  // the light's dilation left); later frames reuse it.
+  const std::vector<std::string> first{"dermis.shadow",  "dermis.texture_light",    "dermis.dilation",
+                                       "dermis.stretch", "dermis.dilation.resolve", "dermis.blur",
                                        "dermis.final"};
   EXPECT_EQ(recordFrame(RenderSettings{}), first);
   const std::vector<std::string> expected{"dermis.shadow", "dermis.texture_light", "dermis.dilation",

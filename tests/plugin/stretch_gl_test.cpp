@@ -1,6 +1,7 @@
 // StretchPass on OpenGL (llvmpipe) against the analytic stretch of known meshes: a plane with a known uv
 // scale (under a scaling transform and a millimetres-per-unit other than glTF's) and a faceted cylinder.
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 
 #include "core/gpu_mesh.h"
 #include "light_texture_support.h"
+#include "passes/dilation_pass.h"
 #include "passes/stretch_pass.h"
 
 namespace dermis::test {
@@ -126,6 +128,41 @@ TEST_F(StretchGl, CylinderGivesItsChordAndHeightStretch) {
   EXPECT_EQ(garbage, 0u);
   // 48 facets are within 0.1 % of the smooth cylinder's circumference.
   EXPECT_NEAR(expectedU, smoothU, 1e-3 * smoothU);
+}
+
+// The renderer dilates the stretch map with the seeds the light's dilation left (recordResolve): for a
+// texture of the same coverage that is bit for bit the texture's own full dilation.
+TEST_F(StretchGl, ResolvingWithTheLightsSeedsIsTheFullDilation) {
+  constexpr uint32_t kWidth = 256, kHeight = 192, kBand = 9;
+  const TexturePixels light = headLightWithBlurSizes(kWidth, kHeight);
+  std::vector<float> other = varyingStretch(kWidth, kHeight);
+  for (size_t i = 0; i < other.size(); i += 4)
+    if (!(light.values[i + 3] > 0.0f)) other[i] = other[i + 1] = other[i + 3] = 0.0f;  // the light's coverage
+  rhi::OwnedTexture lightTexture = createTexture(kWidth, kHeight, light.values, "light");
+  rhi::OwnedTexture stretch = createTexture(kWidth, kHeight, other, "stretch");
+  const TexturePixels full = read(dilate(stretch.get(), kWidth, kHeight, kBand).get(), kWidth, kHeight);
+
+  auto pass = DilationPass::create(device(), *shaders);
+  auto seeds = DilationPass::createSeedBuffers(device(), kWidth, kHeight, "seeds");
+  ASSERT_TRUE(pass.ok() && seeds.ok());
+  rhi::OwnedTexture dilatedLight = createTexture(kWidth, kHeight, {}, "dilated_light");
+  rhi::OwnedTexture resolved = createTexture(kWidth, kHeight, {}, "resolved");
+  auto list = device().createCommandList();
+  ASSERT_TRUE(list.ok());
+  pass->record(*list.value(), {lightTexture.get(), dilatedLight.get(), seeds->ping.get(), seeds->pong.get(),
+                               kWidth, kHeight, kBand});
+  pass->recordResolve(*list.value(), {stretch.get(), resolved.get(), seeds->ping.get(), seeds->pong.get(),
+                                      kWidth, kHeight, kBand});
+  ASSERT_TRUE(device().submit(*list.value()).ok());
+  const TexturePixels out = read(resolved.get(), kWidth, kHeight);
+  ASSERT_EQ(out.values.size(), full.values.size());
+  size_t differing = 0, filled = 0;
+  for (size_t i = 0; i < out.values.size(); i += 4) {
+    if (std::memcmp(&out.values[i], &full.values[i], 4 * sizeof(float)) != 0) ++differing;
+    if (full.values[i + 3] > 0.0f && !(light.values[i + 3] > 0.0f)) ++filled;
+  }
+  EXPECT_EQ(differing, 0u);
+  EXPECT_GT(filled, 1000u);  // the band really was filled
 }
 
 }  // namespace
