@@ -18,8 +18,8 @@ struct Character {
   std::string name;
   CharacterGeometry geometry;
   GpuMaterial material;
-  // The cage and its influences, kept for CPU bounds of the current pose: a subdivision surface lies inside
-  // the convex hull of its control points, so the (skinned) cage bounds the refined surface.
+  // The cage and its influences, kept for CPU bounds of the current pose: a subdivision surface lies inside the
+  // convex hull of its control points, so the (skinned) cage bounds the refined surface.
   std::vector<glm::vec3> cagePositions;
   std::vector<glm::uvec4> cageJoints;
   std::vector<glm::vec4> cageWeights;

@@ -54,8 +54,7 @@ Status checkSettings(const RenderSettings& s) {
 }
 
 // The key light's view of a character: its world-space bounding sphere in the current pose. Bounding the cage
-// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per
-// frame.
+// rather than the refined mesh is enough (the surface lies in the cage's convex hull) and far cheaper per frame.
 Result<BoundingSphere> characterBounds(const Character& c) {
   if (!c.geometry.isSkinned()) return boundingSphere(c.cagePositions, c.modelToWorld);
   DERMIS_ASSIGN_OR_RETURN(SkinnedVertices skinned,
