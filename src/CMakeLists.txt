@@ -8,8 +8,11 @@ add_library(dermis STATIC
   core/character_blur.cpp
   core/diffusion_profile.cpp
   core/frame.cpp
+  core/frame_plan.cpp
+  core/frame_plan_format.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp
+  core/lights.cpp
   core/mesh.cpp
   core/readback.cpp
   core/renderer.cpp
@@ -36,6 +39,10 @@ target_include_directories(dermis
 target_link_libraries(dermis PUBLIC dermis::rhi glm::glm PRIVATE dermis::shaders)
 target_compile_definitions(dermis PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 dermis_set_warnings(dermis)
+
+# The CPU skeleton, animation and skinning: core code whatever DERMIS_WITH_IMPORT says, since the frame uses
+# skinVertices (before, with the import library off, dermis::dermis did not link).
+target_sources(dermis PRIVATE core/skeleton/animation.cpp core/skeleton/pose.cpp core/skeleton/skinning.cpp)
 
 add_subdirectory(subdiv)
 if(DERMIS_WITH_IMPORT)

@@ -1,4 +1,5 @@
-# GoogleTest under CTest. Labels: unit (mock RHI or CPU only, no GPU), gl (OpenGL through EGL on Mesa llvmpipe).
+# GoogleTest under CTest. Labels: unit (mock RHI or CPU only, no GPU), gl (OpenGL through EGL on Mesa llvmpipe),
+# stability (extreme inputs, CPU and device; tests/stability).
 include(GoogleTest)
 
 # Test data from ../shared/assets; DERMIS_ASSETS_DIR in the environment overrides the configured default.
@@ -35,3 +36,15 @@ add_subdirectory(image)
 add_subdirectory(subdiv)
 add_subdirectory(plugin)
 add_subdirectory(view)
+add_subdirectory(stability)
+if(DERMIS_WITH_VULKAN)
+  add_subdirectory(vulkan)
+endif()
+
+# dermis-foreign-gl's smoke test: a host with its own GL context composites the skin into its scene; the
+# program checks both are in the image (examples/foreign-gl/main.cpp).
+if(TARGET dermis-foreign-gl)
+  add_test(NAME foreign_gl.smoke
+    COMMAND dermis-foreign-gl --size 256 --out "${CMAKE_CURRENT_BINARY_DIR}/output/dermis-foreign-gl.png")
+  set_tests_properties(foreign_gl.smoke PROPERTIES LABELS gl TIMEOUT 300)
+endif()

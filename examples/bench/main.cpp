@@ -17,6 +17,7 @@
 #include "dermis/integrations/egl_context.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#include "plan_scenarios.h"
 
 namespace {
 
@@ -28,6 +29,7 @@ struct Options {
   std::vector<uint32_t> taps{8, 16, 32, 64};
   std::vector<uint32_t> gaussianTaps{3, 7, 11};
   uint32_t image = 1024;
+  bool plan = false;  // the frame-plan scenarios (plan_scenarios.cpp) instead of the per-pass sweep
 };
 
 Result<Options> parse(int argc, char** argv) {
@@ -45,7 +47,9 @@ Result<Options> parse(int argc, char** argv) {
       return okStatus();
     };
     uint32_t value = 0;
-    if (arg == "--frames") {
+    if (arg == "--plan") {
+      o.plan = true;
+    } else if (arg == "--frames") {
       DERMIS_TRY(number(o.frames));
     } else if (arg == "--size") {
       DERMIS_TRY(number(value));
@@ -62,7 +66,8 @@ Result<Options> parse(int argc, char** argv) {
       return makeError(
           ErrorCode::InvalidArgument, MessageId::RendererSettings,
           "unknown option '" + arg +
-              "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N] [--image N])");
+              "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N] [--image N] "
+              "[--plan])");
     }
   }
   return o;
@@ -116,6 +121,7 @@ Status run(const Options& options) {
       rhi::own(device, device.createTexture(
                            {w, h, 1, rhi::Format::D32F, rhi::TextureUsage::DepthTarget, "bench.depth"})));
   const FrameTarget target{color.get(), rhi::Format::RGBA16F, depth.get(), w, h, true, glm::vec4(0, 0, 0, 1)};
+  if (options.plan) return bench::runPlanScenarios(device, target, options.frames);
   Camera camera;
   camera.position = {0.12f, 0.03f, 0.6f};
   camera.view = glm::lookAt(camera.position, glm::vec3(0.0f, -0.01f, 0.0f), glm::vec3(0, 1, 0));
@@ -154,6 +160,7 @@ Status run(const Options& options) {
       settings.blurKernel = config.kernel;
       settings.blurImplementation = config.implementation;
       settings.blur = config.blur;
+      settings.reuseUnchangedLighting = false;  // time the whole chain every frame
       if (config.kernel == BlurKernel::PoissonDisc)
         settings.blurTaps = config.taps;
       else

@@ -15,7 +15,9 @@ const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
          "                     [--kernel NAME] [--taps N] [--profile skin|burley]\n"
-         "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
+         "                     [--explain] [--no-shadows] [--no-blur] [--backend gl|vulkan]\n"
+         "  Renders a scene headless and writes the final image.\n"
+         "  --backend API      gl (OpenGL 4.5 through EGL, the default) or vulkan (Vulkan 1.3)\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
          "dermis-default.png\n"
          "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
@@ -32,7 +34,11 @@ const char* usage() {
          "  --profile NAME     diffusion profile: skin (d'Eon's six Gaussians, default) or burley\n"
          "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs "
          "GPU\n"
-         "                     time of skinning + refinement, instead of rendering\n";
+         "                     time of skinning + refinement, instead of rendering\n"
+         "  --explain          print the frame plan: passes (and why each left-out one is), resources with\n"
+         "                     sizes and memory, shader variants\n"
+         "  --no-shadows       no shadow map (RenderSettings::shadows off)\n"
+         "  --no-blur          no subsurface blur: the final pass lights directly, no light texture\n";
 }
 
 Result<BlurKernel> parseKernel(const std::string& name) {
@@ -62,8 +68,19 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.scene, value());
     } else if (arg == "--material") {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
+    } else if (arg == "--backend") {
+      DERMIS_ASSIGN_OR_RETURN(std::string backend, value());
+      if (backend != "gl" && backend != "vulkan")
+        return optionError("--backend '" + backend + "' is neither gl nor vulkan");
+      options.vulkan = backend == "vulkan";
     } else if (arg == "--stats") {
       options.stats = true;
+    } else if (arg == "--explain") {
+      options.explain = true;
+    } else if (arg == "--no-shadows") {
+      options.shadows = false;
+    } else if (arg == "--no-blur") {
+      options.blur = false;
     } else if (arg == "--flip-uv") {
       options.flipUv = true;
     } else if (arg == "--size") {
@@ -90,10 +107,9 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       if (!parseUnsigned(taps, options.taps) || options.taps == 0)
         return optionError("--taps '" + taps + "' is not a whole number > 0");
     } else if (arg == "--profile") {
-      DERMIS_ASSIGN_OR_RETURN(std::string name, value());
-      if (name != "skin" && name != "burley")
-        return optionError("--profile '" + name + "' is not skin or burley");
-      options.burley = name == "burley";
+      // Read in place, as --kernel (GCC 12's maybe-uninitialized).
+      if (i + 1 >= args.size()) return optionError(arg + " needs a value");
+      DERMIS_ASSIGN_OR_RETURN(options.burley, parseProfileIsBurley(args[++i]));
     } else if (arg == "--time") {
       DERMIS_ASSIGN_OR_RETURN(std::string time, value());
       auto [ptr, ec] = std::from_chars(time.data(), time.data() + time.size(), options.time);

@@ -63,6 +63,13 @@ struct RenderSettings {
   enum class BlurImplementation : uint8_t { Compute, Fragment };
   BlurImplementation blurImplementation = BlurImplementation::Compute;
   float forwardScatter = 0.0f;  // strength of the fresnel * V.L term; 0 switches it off
+  // Without subsurface (blur off) the final pass lights each pixel itself and no light texture, dilation or
+  // blur exists. false keeps the texture-space path (to compare the two, or to look at the light texture).
+  bool directLightingWithoutBlur = true;
+  // Reuse a character's light texture (blurred) from the last recorded frame when nothing it depends on
+  // changed, recording only the final pass. Off: every frame re-renders it (benchmarks of the whole chain;
+  // hosts that record frames they do not submit).
+  bool reuseUnchangedLighting = true;
   // Final pass.
   bool specular = true;
   bool normalMap = true;

@@ -13,12 +13,6 @@ double smallestAxisScale(const glm::mat4& m) {
       {glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2]))});
 }
 
-Result<rhi::OwnedTexture> stretchTexture(rhi::Device& device, const Character& c, rhi::TextureUsage usage,
-                                         const char* suffix) {
-  return rhi::own(device, device.createTexture({c.lightWidth, c.lightHeight, 1, StretchPass::kFormat,
-                                                usage | rhi::TextureUsage::Sampled, c.name + suffix}));
-}
-
 }  // namespace
 
 Result<BlurStep> BlurStep::create(rhi::Device& device, ShaderCache& shaders) {
@@ -27,11 +21,13 @@ Result<BlurStep> BlurStep::create(rhi::Device& device, ShaderCache& shaders) {
   return step;
 }
 
-Result<BlurFrame> BlurStep::prepare(rhi::Device& device, ShaderCache& shaders, Character& c,
-                                    const RenderSettings& settings) {
+Result<BlurFrame> planBlur(const Character& c, const RenderSettings& settings, uint32_t lightWidth,
+                           bool resized) {
   DERMIS_TRY(checkBlurSettings(settings));
   BlurFrame frame;
-  const double finest = c.finestMmPerTexelModel * smallestAxisScale(c.modelToWorld);
+  // finestMmPerTexelModel is at the largest light texture; a texel of a halved texture spans twice the skin.
+  const double finest = c.finestMmPerTexelModel * smallestAxisScale(c.modelToWorld) *
+                        (lightWidth ? double(c.maxLightWidth) / lightWidth : 1.0);
   // A mesh without uv area covers no texel, so any positive value does.
   frame.finestMmPerTexel = finest > 0.0 && std::isfinite(finest) ? finest : 1.0;
   DERMIS_ASSIGN_OR_RETURN(double reach, kernelReachMm(settings, frame.finestMmPerTexel));
@@ -39,25 +35,20 @@ Result<BlurFrame> BlurStep::prepare(rhi::Device& device, ShaderCache& shaders, C
   if (settings.blurKernel != BlurKernel::PoissonDisc) {
     DERMIS_ASSIGN_OR_RETURN(frame.separable,
                             separableKernel(settings.profile, settings.blurKernel, frame.finestMmPerTexel));
-    if (!gaussian_) {
-      DERMIS_ASSIGN_OR_RETURN(gaussian_, GaussianBlurPass::create(device, shaders));
-    }
-    if (!c.gaussianScratch.sum) {
-      DERMIS_ASSIGN_OR_RETURN(c.gaussianScratch,
-                              GaussianBlurPass::createScratch(device, c.lightWidth, c.lightHeight, c.name));
-    }
-  }
-  if (!c.stretchRaw) {
-    DERMIS_ASSIGN_OR_RETURN(c.stretchRaw,
-                            stretchTexture(device, c, rhi::TextureUsage::RenderTarget, ".stretch_raw"));
-    DERMIS_ASSIGN_OR_RETURN(c.stretch, stretchTexture(device, c, rhi::TextureUsage::Storage, ".stretch"));
   }
   const uint32_t band = settings.dilation ? frame.bandTexels : 0;
-  frame.stretchNeeded = c.stretchStale || c.stretchBand != band;
+  frame.stretchNeeded = resized || !c.stretchRaw || c.stretchStale || c.stretchBand != band;
   return frame;
 }
 
-void BlurStep::recordStretch(rhi::CommandList& list, const DilationPass& dilation, Character& c,
+Status BlurStep::prepare(rhi::Device& device, ShaderCache& shaders, const RenderSettings& settings) {
+  if (settings.blurKernel != BlurKernel::PoissonDisc && !gaussian_) {
+    DERMIS_ASSIGN_OR_RETURN(gaussian_, GaussianBlurPass::create(device, shaders));
+  }
+  return okStatus();
+}
+
+void BlurStep::recordStretch(rhi::CommandList& list, const DilationPass& dilation, const Character& c,
                              const BlurFrame& frame, bool dilate) const {
   stretch_.record(list, {&c.geometry.mesh(), c.modelToWorld, c.millimetresPerUnit, c.stretchRaw.get(),
                          c.lightWidth, c.lightHeight});
@@ -66,8 +57,6 @@ void BlurStep::recordStretch(rhi::CommandList& list, const DilationPass& dilatio
   if (dilate)
     dilation.recordResolve(list, {c.stretchRaw.get(), c.stretch.get(), c.seeds.ping.get(), c.seeds.pong.get(),
                                   c.lightWidth, c.lightHeight, frame.bandTexels});
-  c.stretchStale = false;
-  c.stretchBand = dilate ? frame.bandTexels : 0;
 }
 
 Status BlurStep::record(rhi::CommandList& list, rhi::Device& device, ShaderCache& shaders, Character& c,

@@ -78,6 +78,15 @@ struct FinalUniforms {
 };
 static_assert(sizeof(FinalUniforms) == 352);
 
+// FinalDirectParams in shaders/final.frag (the direct-lighting variant).
+struct FinalDirectUniforms {
+  glm::mat4 shadowViewProjection;  // world to the key light's clip space
+  glm::vec4 shadow;                // as TextureLightUniforms::shadow
+  glm::vec4 shadowFilter;          // x PCF disc radius in shadow-map uv
+  glm::vec4 scatter;               // x strength, y Fresnel reflectance at normal incidence
+};
+static_assert(sizeof(FinalDirectUniforms) == 112);
+
 // DilationParams in shaders/dilate_*.comp.
 struct DilationUniforms {
   glm::uvec4

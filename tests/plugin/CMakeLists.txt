@@ -92,3 +92,12 @@ target_include_directories(dermis_blur_kernel_tests PRIVATE "${PROJECT_SOURCE_DI
 dermis_add_test(dermis_gaussian_blur_gl_tests LABEL gl
   SOURCES gaussian_blur_gl_test.cpp stretch_gl_test.cpp blur_kernels_frame_gl_test.cpp
   LIBRARIES dermis_blur_test_support)
+# The frame plan: what each scene leaves out, reuse across frames, shared and coverage-sized resources (no GPU).
+dermis_add_test(dermis_frame_plan_mock_tests LABEL unit
+  SOURCES frame_plan_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)
+
+# The final pass's direct lighting (no blur, no light texture) against the texture-space path it replaces.
+dermis_add_test(dermis_direct_lighting_gl_tests LABEL gl
+  SOURCES direct_lighting_gl_test.cpp
+  LIBRARIES dermis::dermis dermis::egl dermis_test_support)
