@@ -209,7 +209,8 @@ TEST_F(PlanOnMock, NoShadowCastingLightAllocatesNoShadowMapAndCompilesTheTestOut
   add(headDesc("head"));
   lights = shadowlessLights();
   const Recorded frame = record();
-  EXPECT_EQ(frame.passes, (Passes{"dermis.texture_light", "dermis.dilation", "dermis.blur", "dermis.final"}));
+  EXPECT_EQ(frame.passes, (Passes{"dermis.texture_light", "dermis.dilation", "dermis.stretch", "dermis.blur",
+                                  "dermis.final"}));
   EXPECT_FALSE(contains(frame.created, "dermis.shadow"));
   EXPECT_TRUE(liveTextures("dermis.shadow").empty());
   EXPECT_EQ(frame.plan.shadowMapSize, 0u);
@@ -342,13 +343,13 @@ TEST_F(PlanOnMock, AFailedFrameLeavesNothingMarkedReusable) {
   add(headDesc("a"));
   add(headDesc("b"));
   ASSERT_EQ(record().passes.size(), 2 * kFirstFrame.size());
-  // A separable kernel needs scratch per character: with memory for a's only, the frame fails at b's, after
-  // a's light texture (and its stretch map) were recorded over; the host drops that list.
+  // A separable kernel needs scratch per character: with no memory for it, the frame fails at a's, after
+  // a's cached lighting was given up; the host drops that list.
   RenderSettings bad = settings;
   bad.blurKernel = BlurKernel::SeparableGaussian;  // so both characters must re-light
   const uint64_t scratch = rhi::textureLevelBytes(rhi::Format::RGBA32F, kLight, kLight);
   FaultInjection faults;
-  faults.memoryBudget = device->liveBytes() + 3 * scratch + scratch / 2;
+  faults.memoryBudget = device->liveBytes() + scratch / 2;
   device->setFaultInjection(faults);
   auto list = device->createCommandList();
   ASSERT_TRUE(list.ok());
@@ -388,12 +389,13 @@ TEST_F(PlanOnMock, SkinnedCharacterSkinsOnlyWhenPosedAndRefinesOnlyAboveLevelZer
   frame = record();
   EXPECT_EQ(frame.passes, (Passes{"dermis.final", "dermis.final"}));
   EXPECT_EQ(frame.dispatches, 0u);
-  // A new pose on one re-skins and re-lights that one only.
+  // A new pose on one re-skins and re-lights that one only (and remakes its stretch map).
   const glm::mat4 moved = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.01f, 0.0f));
   ASSERT_TRUE(renderer->setJointMatrices(level1, std::span(&moved, 1)).ok());
   frame = record();
   EXPECT_EQ(frame.passes, (Passes{"dermis.final", "dermis.skinning", "dermis.refine", "dermis.shadow",
-                                  "dermis.texture_light", "dermis.dilation", "dermis.blur", "dermis.final"}));
+                                  "dermis.texture_light", "dermis.dilation", "dermis.stretch", "dermis.blur",
+                                  "dermis.final"}));
   EXPECT_LT(frame.dispatches, chain);
   (void)level0;
 }
