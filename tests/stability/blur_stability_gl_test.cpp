@@ -5,9 +5,7 @@
 // separable ones), checking every stage's output against its input:
 //   - every texel of every stage finite;
 //   - dilation keeps every chart texel bit for bit;
-//   - a sub-texel separable kernel leaves the light as dilation gave it, up to the half-float store (its
-//     passes copy a texel whose Gaussian is below kSubTexelSigma); the Poisson disc has no such rule (215
-//     chart texels of the default head moved by more than that on llvmpipe) and is held to the bounds below;
+//   - a sub-texel kernel leaves the light as dilation gave it, up to the half-float store;
 //   - the blur is a weighted mean of covered texels with weights renormalised per texel (blur.glsl), so every
 //     blurred texel lies within [min, max] of the covered input, per channel, up to the half-float store (one
 //     step, 2^-10 relative, llvmpipe's imageStore truncates);
@@ -135,7 +133,7 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
             for (int k = 0; k < 4; ++k) changed += d[k] != l[k];
             for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
           }
-          if (c.subTexel && run.kernel != BlurKernel::PoissonDisc && d[3] > 0.0f) {
+          if (c.subTexel && d[3] > 0.0f) {
             for (int k = 0; k < 3; ++k) changed += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
           }
           if (!(d[3] > 0.0f)) continue;
