@@ -8,20 +8,23 @@
 #include <string>
 #include <vector>
 
+#include "dermis/frame.h"
 #include "dermis/rhi/format.h"
 
 namespace dermis {
 
 // The passes of a character's frame, in recording order.
-enum class PlannedPass : uint8_t { Skinning, Refine, Shadow, TextureLight, Dilation, Blur, Final };
-inline constexpr int kPlannedPassCount = 7;
-const char* plannedPassName(PlannedPass pass);  // "skinning", "refine", ..., "final"
+// Stretch: the blur's stretch map (millimetres per texel), rasterised and dilated with the light's seeds;
+// only when the pose, transform, light-texture size or dilation band changed since it was last made.
+enum class PlannedPass : uint8_t { Skinning, Refine, Shadow, TextureLight, Dilation, Stretch, Blur, Final };
+inline constexpr int kPlannedPassCount = 8;
+const char* plannedPassName(PlannedPass pass);  // "skinning", "refine", ..., "stretch", "blur", "final"
 
 struct PassPlan {
   PlannedPass pass = PlannedPass::Final;
   bool runs = false;
-  // The shader variant or kernel it runs, e.g. "texture_light+shadows+pcf8", "blur.compute.16taps"; empty
-  // when it is left out.
+  // The shader variant or kernel it runs, e.g. "texture_light+shadows+pcf8",
+  // "blur.poisson-disc.compute.16taps", "blur.separable-sum-of-gaussians.7taps"; empty when it is left out.
   std::string variant;
   // Why it is left out, e.g. "no light casts shadows"; empty when it runs.
   std::string omittedBecause;
@@ -54,8 +57,8 @@ struct CharacterPlan {
     bool toneMap = false;
     bool specular = false;
     bool normalMap = false;
-    // Subsurface off (no blur, or a zero blur radius everywhere): the final pass lights each pixel itself,
-    // with the key light's shadow and forward scatter, and no light texture exists.
+    // Subsurface off (no blur): the final pass lights each pixel itself, with the key light's shadow and
+    // forward scatter, and no light texture exists.
     bool directLighting = false;
     bool shadows = false;         // directLighting only: shadow-test the key light
     bool forwardScatter = false;  // directLighting only
@@ -68,10 +71,15 @@ struct CharacterPlan {
   // blurred): kept while the chain produces them, whether it runs this frame or its result is reused.
   bool keepsDilated = false;
   bool keepsBlurred = false;
-  // The blur: which pass variant and how many taps; its kernel in the variant string.
+  // The blur (its kernel, implementation and taps also in the Blur entry's variant): the Poisson disc's taps,
+  // or the separable kernels' taps per 1D pass; 0 without blur. Its size in texels follows from the profile
+  // (mm) and the stretch map; blurFinestMmPerTexel is the character's finest texel at the chosen
+  // light-texture size, which sets the dilation band and which Gaussians are sub-texel.
+  BlurKernel blurKernel = BlurKernel::PoissonDisc;
   bool blurFragment = false;
   uint32_t blurTaps = 0;
-  float blurRadiusTexels = 0.0f;  // settings' radius scaled to the chosen light-texture size
+  double blurFinestMmPerTexel = 0.0;
+  uint32_t dilationBandTexels = 0;  // texels past the charts the dilation fills (0 without dilation)
 
   // The light texture this frame: its size (0 x 0 with direct lighting) and why it has that size.
   uint32_t lightWidth = 0, lightHeight = 0;

@@ -64,7 +64,11 @@ using rhi::Status;
   X(GlHostLoader, 3520, "gl_host.loader")                         \
   X(GlHostTarget, 3521, "gl_host.target")                         \
   /* light transport (profiles, reference, kernels): 3600-3649 */ \
-  X(ProfileInvalid, 3600, "profile.invalid")
+  X(ProfileInvalid, 3600, "profile.invalid")                      \
+  /* blur kernels and stretch map: 3625-3649 */                   \
+  X(KernelSettings, 3625, "kernel.settings")                      \
+  X(KernelMillimetresPerUnit, 3626, "kernel.mm_per_unit")         \
+  X(KernelProfileFit, 3627, "kernel.profile_fit")
 
 enum class MessageId : uint32_t {
 #define DERMIS_MESSAGE_ENUM(name, number, text) name = number,

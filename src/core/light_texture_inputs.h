@@ -21,9 +21,9 @@ struct LightTextureInputs {
   uint32_t shadowMapSize = 0, shadowPcfTaps = 0;
   float faceShadowFactor = 0.0f;
   bool dilation = false, blur = false, blurFragment = false;
-  uint32_t blurTaps = 0;
-  float blurRadiusTexels = 0.0f;
-  glm::vec3 blurChannelScale{0.0f};
+  BlurKernel blurKernel = BlurKernel::PoissonDisc;
+  uint32_t blurTaps = 0, gaussianTaps = 0;
+  DiffusionProfile profile;
   float forwardScatter = 0.0f;
   glm::vec3 cameraPosition{0.0f};  // only while forward scatter is on; zero otherwise
   uint32_t width = 0, height = 0;

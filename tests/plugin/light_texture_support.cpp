@@ -38,6 +38,21 @@ std::vector<Light> headLights() {
 
 }  // namespace
 
+std::vector<float> varyingStretch(uint32_t width, uint32_t height) {
+  std::vector<float> rgba(size_t(width) * height * 4);
+  for (uint32_t y = 0; y < height; ++y) {
+    for (uint32_t x = 0; x < width; ++x) {
+      const double u = (x + 0.5) / width, v = (y + 0.5) / height;
+      float* s = &rgba[(size_t(y) * width + x) * 4];
+      s[0] = float(0.375 + 0.225 * std::sin(6.0 * u + 2.0 * v));
+      s[1] = float(0.35 + 0.15 * std::cos(5.0 * v - 3.0 * u));
+      s[2] = 0.0f;
+      s[3] = 1.0f;
+    }
+  }
+  return rgba;
+}
+
 void LightTextureGl::SetUp() {
   auto created = test::createCheckedGlDevice();
   ASSERT_TRUE(created.ok()) << created.error().describe();
@@ -87,16 +102,38 @@ rhi::OwnedTexture LightTextureGl::dilate(rhi::TextureHandle source, uint32_t wid
   return target;
 }
 
+rhi::OwnedTexture LightTextureGl::constantStretch(uint32_t width, uint32_t height, float mmPerTexel) {
+  std::vector<float> rgba(size_t(width) * height * 4);
+  for (size_t i = 0; i < rgba.size(); i += 4) {
+    rgba[i] = rgba[i + 1] = mmPerTexel;
+    rgba[i + 2] = 0.0f;
+    rgba[i + 3] = 1.0f;
+  }
+  return createTexture(width, height, rgba, "stretch");
+}
+
 rhi::OwnedTexture LightTextureGl::blur(const BlurPass::Options& options, rhi::TextureHandle source,
                                        uint32_t width, uint32_t height, float maxRadiusTexels,
-                                       const glm::vec3& channelScale) {
+                                       const glm::vec3& channelScale, rhi::TextureHandle stretch) {
+  rhi::OwnedTexture unitStretch;
+  if (stretch.isNull()) {
+    unitStretch = constantStretch(width, height, 1.0f);
+    stretch = unitStretch.get();
+  }
   rhi::OwnedTexture target = createTexture(width, height, {}, "blurred");
   auto pass = BlurPass::create(device(), *shaders, options);
   EXPECT_TRUE(pass.ok()) << pass.error().describe();
   if (!pass.ok()) return target;
   auto list = device().createCommandList();
   EXPECT_TRUE(list.ok());
-  pass->record(*list.value(), {source, target.get(), width, height, maxRadiusTexels, channelScale});
+  BlurPass::Inputs inputs;
+  inputs.source = source;
+  inputs.target = target.get();
+  inputs.width = width;
+  inputs.height = height;
+  inputs.stretch = stretch;
+  inputs.radiusMm = maxRadiusTexels * channelScale;
+  pass->record(*list.value(), inputs);
   auto submitted = device().submit(*list.value());
   EXPECT_TRUE(submitted.ok()) << submitted.error().describe();
   return target;

@@ -1,10 +1,11 @@
-// Dilation and blur of the default head's light texture at the extremes of the blur radius: 0, sub-texel
-// (0.25 texel), the default 12, and wider than the whole character (1000 texels on a 256^2 texture), each
-// through a whole frame with the compute and the fragment blur, checking every stage's output against its
-// input:
+// Dilation and blur of the default head's light texture at the extremes of the blur radius, which follows
+// from the profile (mm) and CharacterDesc::millimetresPerUnit: far below a texel (a head kilometres across),
+// the glTF default (metres), and wider than the whole character (a head a fraction of a millimetre across),
+// each through a whole frame with every kernel (the Poisson disc as compute and fragment pass, and the two
+// separable ones), checking every stage's output against its input:
 //   - every texel of every stage finite;
 //   - dilation keeps every chart texel bit for bit;
-//   - radius 0 leaves the light exactly as dilation gave it;
+//   - a sub-texel kernel leaves the light as dilation gave it, up to the half-float store;
 //   - the blur is a weighted mean of covered texels with weights renormalised per texel (blur.glsl), so every
 //     blurred texel lies within [min, max] of the covered input, per channel, up to the half-float store (one
 //     step, 2^-10 relative, llvmpipe's imageStore truncates);
@@ -19,6 +20,7 @@
 
 #include "dermis/default_scene.h"
 #include "dermis/subdiv.h"
+#include "profile_cases.h"
 #include "stability_checks.h"
 #include "stability_fixture.h"
 #include "stability_frame.h"
@@ -30,16 +32,15 @@ using Blur = OnDevice;
 
 constexpr uint32_t kLightSize = 256;
 
-FrameCase headFrame(float blurRadiusTexels) {
+FrameCase headFrame(float millimetresPerUnit) {
   FrameCase frame;
   frame.character.name = "head";
   frame.character.cage = makeDefaultHeadCage();
   frame.character.subdivision.level = 1;
   frame.character.lightTextureWidth = frame.character.lightTextureHeight = kLightSize;
   frame.camera = lookAtCamera({0.0f, 0.05f, 0.6f}, {0.0f, 0.05f, 0.0f});
+  frame.character.millimetresPerUnit = millimetresPerUnit;
   frame.lights = makeDefaultLights();
-  frame.settings.blurRadiusTexels = blurRadiusTexels;
-  frame.settings.directLightingWithoutBlur = false;  // radius 0 still goes through the light texture
   frame.settings.shadowMapSize = 256;
   frame.imageSize = 64;
   return frame;
@@ -81,7 +82,9 @@ double seamDifference(const TexturePixels& light, const RenderMesh& mesh) {
 }
 
 struct RadiusCase {
-  float radius;
+  const char* name;
+  float millimetresPerUnit;
+  bool subTexel;       // the kernel is narrower than a texel: the blur leaves the light as it was
   double energyBound;  // |sum(blurred) / sum(light) - 1| over chart texels
   double seamBound;    // relative to the brightest texel
 };
@@ -93,27 +96,25 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
   const ControlMesh cage = makeDefaultHeadCage();
   STABILITY_ASSERT_OK_AND_ASSIGN(RenderMesh mesh, evaluate(topology, cage.positions, cage.uvs));
 
-  // Measured on llvmpipe (energy ratio per channel; seam):
-  //   radius 0:     1, 1, 1; 0.016 (the unblurred light: the two sides of a seam are rasterised separately,
-  //                 and bilinear lookups half a texel from the edge differ by the irradiance's slope there)
-  //   radius 0.25:  0.99962 .. 0.99963; 0.014
-  //   radius 12:    0.99927 .. 0.99971; 0.031
-  //   radius 1000:  0.844, 0.857, 0.913; 0.139. Wider than the texture, almost every tap lands outside it and
-  //                 clamps to its edge, where dilation copied the nearest chart texels: the blur becomes a
-  //                 mix of the centre texel and the texture border's values (crown, neck, the seam's two
-  //                 columns), not the chart's mean. Energy goes wherever the border's mean lies, and the two
-  //                 sides of the seam, at opposite edges of the texture, read opposite borders. The bound
-  //                 that always holds is [min, max] of the input (checked above); 0.2 is the measured loss
-  //                 with a margin, on this asset. A profile-driven kernel (issue 6) has to handle this case.
-  for (const RadiusCase& c : {RadiusCase{0.0f, 0.0, 0.025}, RadiusCase{0.25f, 1e-3, 0.025},
-                              RadiusCase{12.0f, 2e-3, 0.05}, RadiusCase{1000.0f, 0.2, 0.2}}) {
-    for (auto variant :
-         {RenderSettings::BlurImplementation::Compute, RenderSettings::BlurImplementation::Fragment}) {
-      const bool fragment = variant == RenderSettings::BlurImplementation::Fragment;
-      SCOPED_TRACE("blur radius " + std::to_string(c.radius) + " texels, " +
-                   (fragment ? "fragment" : "compute"));
-      FrameCase frame = headFrame(c.radius);
-      frame.settings.blurImplementation = variant;
+  // Bounds (energy ratio per channel; seam) from the fixed-radius blur's llvmpipe measurements, with margin:
+  //   sub-texel (a head kilometres across): the unblurred light; seam 0.016 (the two sides of a seam are
+  //   rasterised separately, and
+  //               bilinear lookups half a texel from the edge differ by the irradiance's slope there)
+  //   metres:     a radius of a few texels; energy within 2e-3, seam 0.031 at 12 texels
+  //   wider than the head (a head a fraction of a millimetre across): wider than the texture, almost every
+  //   tap lands outside the charts; the bound that always
+  //               holds is [min, max] of the input (checked above); 0.2 is the fixed-radius blur's measured
+  //               loss with a margin.
+  for (const RadiusCase& c :
+       {RadiusCase{"sub-texel", 1e9f, true, 1e-3, 0.025}, RadiusCase{"metres", 1000.0f, false, 2e-3, 0.05},
+        RadiusCase{"wider than the head", 1e-3f, false, 0.2, 0.2}}) {
+    for (const KernelCase& run : kStabilityKernels) {
+      const bool fragment = run.implementation == RenderSettings::BlurImplementation::Fragment;
+      SCOPED_TRACE(std::string(c.name) + ", " + blurKernelName(run.kernel) + (fragment ? " fragment" : ""));
+      FrameCase frame = headFrame(c.millimetresPerUnit);
+      frame.settings.profile = stabilityProfiles()[0].profile;  // the six-Gaussian stiff case
+      frame.settings.blurKernel = run.kernel;
+      frame.settings.blurImplementation = run.implementation;
       STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs out, renderFrame(device(), frame));
       ASSERT_TRUE(allFinite(out.light, "light texture"));
       ASSERT_TRUE(allFinite(out.dilated, "dilated light"));
@@ -132,15 +133,15 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
             for (int k = 0; k < 4; ++k) changed += d[k] != l[k];
             for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
           }
-          if (c.radius == 0.0f) {
-            for (int k = 0; k < 4; ++k) changed += b[k] != d[k];
+          if (c.subTexel && d[3] > 0.0f) {
+            for (int k = 0; k < 3; ++k) changed += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
           }
           if (!(d[3] > 0.0f)) continue;
           for (int k = 0; k < 3; ++k)
             outside +=
                 b[k] < input.min[k] * (1.0 - 1.0 / 1024.0) || b[k] > input.max[k] * (1.0 + 1.0 / 1024.0);
         }
-      EXPECT_EQ(changed, 0u) << "texels dilation changed on the charts, or radius 0 changed at all";
+      EXPECT_EQ(changed, 0u) << "texels dilation changed on the charts, or a sub-texel kernel changed";
       EXPECT_EQ(outside, 0u) << "blurred texels outside [min, max] of the covered input";
       for (int k = 0; k < 3; ++k) {
         const double ratio = chartBlurred[k] / chartLight[k];
