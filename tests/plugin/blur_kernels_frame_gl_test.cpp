@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "blur_reference.h"
+#include "checked_gl_device.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
@@ -28,7 +29,7 @@ constexpr double kMarginTexels = 12.0;
 constexpr double kEnergyBound = 0.005;
 
 TEST(BlurKernelsFrameGl, EveryKernelConservesEnergyOnChartInteriors) {
-  auto gl = egl::createHeadlessGlDevice();
+  auto gl = createCheckedGlDevice();
   ASSERT_TRUE(gl.ok()) << gl.error().describe();
   rhi::Device& device = *gl->device;
   auto renderer = Renderer::create(device);
