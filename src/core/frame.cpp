@@ -89,7 +89,8 @@ Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan)
     c.stretch.reset();
     c.stretchStale = true;
     c.lit.reset();
-  } else if (blurs && !c.blurred) {
+  } else if (blurs && (!c.blurred || !c.stretchRaw || !c.stretch)) {
+    // All three, or again: a failed stretch-map allocation must not leave a blur target without its stretch.
     // Both usages, so switching the implementation between frames needs no reallocation.
     DERMIS_ASSIGN_OR_RETURN(
         c.blurred, lightLikeTexture(device, c, rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,

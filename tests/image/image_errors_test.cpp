@@ -196,10 +196,14 @@ TEST(ImageErrors, TruncatedJpegAndExrAreImageRead) {
 // 395-byte file that made it allocate 2 GB); exr_check.h refuses sizes beyond the end of the data.
 TEST(ImageErrors, ExrAttributeLargerThanTheFileIsImageReadBeforeAnyAllocation) {
   std::vector<std::byte> bytes = writtenFile("attribute.exr");
-  // The first attribute ("channels"): name, type, then its int32 size.
-  const size_t nameEnd = 8 + std::string_view("channels").size() + 1;
-  const size_t sizeAt = nameEnd + std::string_view("chlist").size() + 1;
-  ASSERT_EQ(std::memcmp(bytes.data() + 8, "channels\0chlist\0", nameEnd - 8 + 7), 0);
+  // The "channels" attribute: name, type, then its int32 size. Not always the first attribute: OpenImageIO
+  // writes others (e.g. capDate) before it when the spec carries them.
+  const std::string_view channels("channels\0chlist\0", 16);
+  const auto* begin = reinterpret_cast<const char*>(bytes.data());
+  const std::string_view header(begin, bytes.size());
+  const size_t at = header.find(channels);
+  ASSERT_NE(at, std::string_view::npos);
+  const size_t sizeAt = at + channels.size();
   const int32_t huge = 0x7fffffff;
   std::memcpy(bytes.data() + sizeAt, &huge, 4);
   const auto path = scratchPath("attribute-huge.exr");

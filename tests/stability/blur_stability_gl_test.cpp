@@ -123,25 +123,29 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
 
       const CoveredStats input = coveredStats(out.dilated);
       glm::dvec3 chartLight(0.0), chartBlurred(0.0);
-      size_t changed = 0, outside = 0;
+      size_t dilationChanged = 0, subTexelChanged = 0, outside = 0;
       for (uint32_t y = 0; y < kLightSize; ++y)
         for (uint32_t x = 0; x < kLightSize; ++x) {
           const float* l = texel(out.light, x, y);
           const float* d = texel(out.dilated, x, y);
           const float* b = texel(out.blurred, x, y);
           if (l[3] > 0.0f) {
-            for (int k = 0; k < 4; ++k) changed += d[k] != l[k];
+            for (int k = 0; k < 4; ++k) dilationChanged += d[k] != l[k];
             for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
           }
-          if (c.subTexel && d[3] > 0.0f) {
-            for (int k = 0; k < 3; ++k) changed += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
+          // Only the separable kernels copy a texel whose Gaussian is sub-texel; the Poisson disc has no such rule
+          // (its taps land within a hair of the centre and bilinear filtering still moves dark texels) and is held
+          // to the bounds below.
+          if (c.subTexel && run.kernel != BlurKernel::PoissonDisc && d[3] > 0.0f) {
+            for (int k = 0; k < 3; ++k) subTexelChanged += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
           }
           if (!(d[3] > 0.0f)) continue;
           for (int k = 0; k < 3; ++k)
             outside +=
                 b[k] < input.min[k] * (1.0 - 1.0 / 1024.0) || b[k] > input.max[k] * (1.0 + 1.0 / 1024.0);
         }
-      EXPECT_EQ(changed, 0u) << "texels dilation changed on the charts, or a sub-texel kernel changed";
+      EXPECT_EQ(dilationChanged, 0u) << "values dilation changed on the charts";
+      EXPECT_EQ(subTexelChanged, 0u) << "values a sub-texel kernel moved by more than the half-float store";
       EXPECT_EQ(outside, 0u) << "blurred texels outside [min, max] of the covered input";
       for (int k = 0; k < 3; ++k) {
         const double ratio = chartBlurred[k] / chartLight[k];
