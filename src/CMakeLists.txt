@@ -34,6 +34,7 @@ target_compile_definitions(dermis PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIME
 dermis_set_warnings(dermis)
 
 add_subdirectory(subdiv)
+add_subdirectory(reference)
 if(DERMIS_WITH_IMPORT)
   add_subdirectory(image)
   add_subdirectory(import)

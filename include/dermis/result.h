@@ -61,7 +61,10 @@ using rhi::Status;
   X(GlfwInit, 3510, "glfw.init")                                  \
   X(GlfwWindow, 3511, "glfw.window")                              \
   /* light transport (profiles, reference, kernels): 3600-3649 */ \
-  X(ProfileInvalid, 3600, "profile.invalid")
+  X(ProfileInvalid, 3600, "profile.invalid")                      \
+  X(ReferenceSettings, 3601, "reference.settings")                \
+  X(ReferenceCache, 3602, "reference.cache")                      \
+  X(ReferenceMismatch, 3603, "reference.mismatch")
 
 enum class MessageId : uint32_t {
 #define DERMIS_MESSAGE_ENUM(name, number, text) name = number,

@@ -1,0 +1,71 @@
+// The exact surface convolution of irradiance with a diffusion profile,
+//   M(x) = sum_i R(|x - x_i|) E(x_i) dA_i,
+// over SurfaceSamples with 3D (not geodesic) distances, a uniform grid as spatial index and a cut-off radius
+// radiusHolding(cutoffFraction) of the widest channel (0.999 by default: the dropped tail is below 0.1 % of
+// each channel's energy).
+//
+// Two refinements keep the quadrature honest where the profile is narrower than the sample spacing h:
+//   - Gaussian terms with standard deviation below kResolvedSigmaOverSpacing * h are not summed over samples
+//     (a lattice sum of a kernel narrower than the lattice is wrong by O(1)); their weight multiplies the
+//     irradiance at x itself, which is exact up to O(sigma^2 * laplacian(E)). With h <= sigma_min / 2 every
+//     term is summed and nothing is approximated.
+//   - Burley's profile is singular at 0 (1 / r). It is split with a Gaussian window w = exp(-r^2 / 2 tau^2),
+//     tau = kResolvedSigmaOverSpacing * h: the near part R w is integrated over x's own
+//     neighbourhood in closed form (erfc) and multiplies E(x); the far part R (1 - w), which vanishes at 0
+//     and is smooth at the lattice's scale, is summed over samples. Exact for constant irradiance; otherwise
+//     off by O(tau^2 * laplacian(E)).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "dermis/diffusion_profile.h"
+#include "dermis/reference/surface_samples.h"
+#include "dermis/result.h"
+
+namespace dermis::reference {
+
+inline constexpr double kResolvedSigmaOverSpacing = 2.0;
+
+class SurfaceConvolution {
+ public:
+  // `irradiance` has one value per sample. Fails with ProfileInvalid for a bad profile, ReferenceSettings for
+  // a cut-off fraction outside (0, 1), a non-positive spacing or mismatched sizes.
+  static Result<SurfaceConvolution> create(const DiffusionProfile& profile, const SurfaceSamples& samples,
+                                           std::span<const glm::dvec3> irradiance, double spacingMm,
+                                           double cutoffFraction = 0.999);
+
+  // Exitance (per unit area, before albedo) at the surface point x (millimetres), whose own irradiance is
+  // `irradianceAtX` (used by the unresolved Gaussian terms).
+  glm::dvec3 exitance(const glm::dvec3& xMm, const glm::dvec3& irradianceAtX) const;
+
+  // What exitance() returns at a point of an infinite plane lit by a constant irradiance of 1: the summed
+  // terms' energy within the cut-off plus the unresolved terms' full weight. A normalised profile gives
+  // energyWithin(cutoff) when every term is resolved.
+  glm::dvec3 planeResponse() const;
+  double cutoffMm() const { return cutoff_; }
+
+ private:
+  struct Point {
+    glm::dvec3 position;
+    glm::dvec3 power;  // E_i dA_i
+  };
+  // The summed part of the profile at squared distance d2.
+  glm::dvec3 kernel(double d2) const;
+
+  DiffusionProfile profile_;
+  std::vector<GaussianTerm> resolved_;  // summed over samples
+  glm::dvec3 localWeight_{0.0};         // unresolved Gaussians' weight or Burley's near part, times E(x)
+  glm::dvec3 nearWidth_{0.0};           // Burley: tau per channel
+  double cutoff_ = 0.0;
+  // Uniform grid of cell size cutoff_: points sorted by cell, cellStart_ has cells + 1 entries.
+  std::vector<Point> points_;
+  std::vector<uint32_t> cellStart_;
+  glm::dvec3 origin_{0.0};
+  glm::ivec3 cells_{0};
+};
+
+}  // namespace dermis::reference
