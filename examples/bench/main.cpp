@@ -13,6 +13,9 @@
 #include "dermis/integrations/egl_context.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#ifdef DERMIS_BENCH_SWEEP
+#include "sweep.h"
+#endif
 
 namespace {
 
@@ -49,9 +52,9 @@ Result<Options> parse(int argc, char** argv) {
       DERMIS_TRY(number(value));
       o.taps = {value};
     } else {
-      return makeError(
-          ErrorCode::InvalidArgument, MessageId::RendererSettings,
-          "unknown option '" + arg + "' (usage: dermis-bench [--frames N] [--size N] [--taps N])");
+      return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
+                       "unknown option '" + arg +
+                           "' (usage: dermis-bench [--frames N] [--size N] [--taps N] | sweep --help)");
     }
   }
   return o;
@@ -138,6 +141,9 @@ Status run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef DERMIS_BENCH_SWEEP
+  if (argc > 1 && std::string(argv[1]) == "sweep") return dermis::bench::runSweep(argc - 2, argv + 2);
+#endif
   auto options = parse(argc, argv);
   if (!options.ok()) {
     std::fprintf(stderr, "dermis-bench: %s\n", options.error().describe().c_str());

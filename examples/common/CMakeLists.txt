@@ -3,3 +3,9 @@ add_library(dermis_example_cli STATIC cli.cpp)
 target_include_directories(dermis_example_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(dermis_example_cli PUBLIC dermis::dermis)
 dermis_set_warnings(dermis_example_cli)
+
+# Measuring a frame against the CPU reference (dermis-bench's sweep, dermis-render --compare-reference).
+add_library(dermis_example_reference STATIC reference_compare.cpp)
+target_include_directories(dermis_example_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis_example_reference PUBLIC dermis::dermis dermis::reference)
+dermis_set_warnings(dermis_example_reference)
