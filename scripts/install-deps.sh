@@ -18,6 +18,8 @@ packages=(
   libvulkan-dev glslang-tools spirv-tools mesa-vulkan-drivers vulkan-validationlayers
   # tests
   libgtest-dev libgmock-dev
+  # the accuracy plot of dermis-bench sweep (scripts/plot_accuracy.py)
+  python3-matplotlib
 )
 
 missing=()
