@@ -18,6 +18,7 @@
 #include "dermis/integrations/egl_context.h"
 #include "dermis/rhi/owned.h"
 #include "dermis/skeleton.h"
+#include "final_image_compare.h"
 #include "reference_compare.h"
 
 namespace dermis::bench {
@@ -276,11 +277,13 @@ Status sweep(const Options& o) {
     for (uint32_t t : o.taps) settingsPerTexture += std::count(k->taps.begin(), k->taps.end(), t);
   const size_t total = o.scenes.size() * o.levels.size() * o.sizes.size() * (settingsPerTexture + 1);
   size_t done = 0;
+  size_t computed = 0, reused = 0;
 
   std::ofstream csv(o.csv);
   if (!csv) return cli::optionError("cannot write " + o.csv.string());
   csv << "scene,level,size,kernel,taps,mm_per_texel,interior_r,interior_g,interior_b,seam_r,seam_g,seam_b,"
-         "energy_r,energy_g,energy_b,reference_energy_r,reference_energy_g,reference_energy_b,shadow_ms,"
+         "image_r,image_g,image_b,energy_r,energy_g,energy_b,reference_energy_r,reference_energy_g,reference_"
+         "energy_b,shadow_ms,"
          "texture_light_ms,dilation_ms,blur_ms,final_ms,total_ms\n";
   std::vector<std::string> table;
   char line[512];
@@ -325,7 +328,9 @@ Status sweep(const Options& o) {
                               : reference::readReferenceCache(cacheFile, key);
         if (cached.ok()) {
           ref = std::move(cached.value());
+          ++reused;
         } else {
+          ++computed;
           reference::ReferenceScene rs{&mesh, scene.character.modelToWorld, scene.lights, spec.mmPerUnit};
           reference::ReferenceOptions ro;
           ro.profile = profile;
@@ -353,21 +358,27 @@ Status sweep(const Options& o) {
             DERMIS_ASSIGN_OR_RETURN(compare::FrameMeasurement m,
                                     compare::measureFrame(device, *renderer, id, camera, scene.lights,
                                                           settings, target, ref, o.frames));
+            DERMIS_ASSIGN_OR_RETURN(const glm::dvec3 image,
+                                    compare::finalImageError(device, *renderer, id, scene.character, mesh,
+                                                             camera, scene.lights, ref, o.image, o.image));
             ++done;
             const reference::LightTextureError& e = m.error;
             csv << spec.name << ',' << level << ',' << size << ',' << kernel->name << ',' << taps << ','
                 << mmPerTexel << ',' << e.interior.x << ',' << e.interior.y << ',' << e.interior.z << ','
-                << e.seam.x << ',' << e.seam.y << ',' << e.seam.z << ',' << e.energyRatio.x << ','
-                << e.energyRatio.y << ',' << e.energyRatio.z << ',' << e.referenceEnergyRatio.x << ','
-                << e.referenceEnergyRatio.y << ',' << e.referenceEnergyRatio.z << ',' << passMs(m, "shadow")
-                << ',' << passMs(m, "texture_light") << ',' << passMs(m, "dilation") << ','
-                << passMs(m, "blur") << ',' << passMs(m, "final") << ',' << m.totalMs << '\n';
-            std::snprintf(
-                line, sizeof line,
-                "%-16s %2u %5u %-13s %3u | %7.4f %7.4f %7.4f | %7.4f %7.4f %7.4f | %6.4f | %8.3f %8.3f",
-                spec.name.c_str(), level, size, kernel->name, taps, e.interior.x, e.interior.y, e.interior.z,
-                e.seam.x, e.seam.y, e.seam.z, (e.energyRatio.x + e.energyRatio.y + e.energyRatio.z) / 3.0,
-                passMs(m, "blur"), m.totalMs);
+                << e.seam.x << ',' << e.seam.y << ',' << e.seam.z << ',' << image.x << ',' << image.y << ','
+                << image.z << ',' << e.energyRatio.x << ',' << e.energyRatio.y << ',' << e.energyRatio.z
+                << ',' << e.referenceEnergyRatio.x << ',' << e.referenceEnergyRatio.y << ','
+                << e.referenceEnergyRatio.z << ',' << passMs(m, "shadow") << ',' << passMs(m, "texture_light")
+                << ',' << passMs(m, "dilation") << ',' << passMs(m, "blur") << ',' << passMs(m, "final")
+                << ',' << m.totalMs << '\n';
+            std::snprintf(line, sizeof line,
+                          "%-16s %2u %5u %-13s %3u | %7.4f %7.4f %7.4f | %7.4f %7.4f %7.4f | %7.4f %7.4f "
+                          "%7.4f | %6.4f | "
+                          "%8.3f %8.3f",
+                          spec.name.c_str(), level, size, kernel->name, taps, e.interior.x, e.interior.y,
+                          e.interior.z, e.seam.x, e.seam.y, e.seam.z, image.x, image.y, image.z,
+                          (e.energyRatio.x + e.energyRatio.y + e.energyRatio.z) / 3.0, passMs(m, "blur"),
+                          m.totalMs);
             table.push_back(line);
           }
       }
@@ -375,14 +386,16 @@ Status sweep(const Options& o) {
   }
   csv.close();
   std::fprintf(stderr, "\n");
-  std::printf("%-16s %2s %5s %-13s %3s | %-23s | %-23s | %6s | %8s %8s\n", "scene", "L", "size", "kernel",
-              "taps", "interior rel. RMSE rgb", "seam band rel. RMSE rgb", "energy", "blur ms", "total ms");
+  std::printf("%-16s %2s %5s %-13s %3s | %-23s | %-23s | %-23s | %6s | %8s %8s\n", "scene", "L", "size",
+              "kernel", "taps", "interior rel. RMSE rgb", "seam band rel. RMSE rgb", "final image rel. RMSE",
+              "energy", "blur ms", "total ms");
   for (const std::string& row : table) std::printf("%s\n", row.c_str());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "profile %s, sample spacing %.3g mm, shadows %s; GPU timestamps, median of %u frames; wrote %s\n",
       profile.name(), o.spacingMm, o.shadows ? "on" : "off", o.frames, o.csv.string().c_str());
-  std::printf("total wall time %.1f s\n", wall);
+  std::printf("total wall time %.1f s (references computed here: %zu, read from the cache: %zu)\n", wall,
+              computed, reused);
   return okStatus();
 }
 

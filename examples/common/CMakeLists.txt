@@ -5,7 +5,9 @@ target_link_libraries(dermis_example_cli PUBLIC dermis::dermis)
 dermis_set_warnings(dermis_example_cli)
 
 # Measuring a frame against the CPU reference (dermis-bench's sweep, dermis-render --compare-reference).
-add_library(dermis_example_reference STATIC reference_compare.cpp)
-target_include_directories(dermis_example_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(dermis_example_reference PUBLIC dermis::dermis dermis::reference)
+# The final-image comparison runs the core's internal FinalPass, hence the src/ include and dermis::shaders.
+add_library(dermis_example_reference STATIC reference_compare.cpp final_image_compare.cpp)
+target_include_directories(dermis_example_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(dermis_example_reference PUBLIC dermis::dermis dermis::reference PRIVATE dermis::shaders)
 dermis_set_warnings(dermis_example_reference)
