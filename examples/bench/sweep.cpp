@@ -248,6 +248,12 @@ void progressBar(size_t done, size_t total, const std::string& what, double frac
   const int width = 30;
   const double f = (double(done) + fraction) / double(std::max<size_t>(total, 1));
   const int filled = int(f * width);
+  // Redrawn only when the percentage or the label changes.
+  static int shownPercent = -1;
+  static std::string shownWhat;
+  if (int(f * 100.0) == shownPercent && what == shownWhat) return;
+  shownPercent = int(f * 100.0);
+  shownWhat = what;
   std::fprintf(stderr, "\r[%s%s] %3d%% %-48.48s", std::string(size_t(filled), '#').c_str(),
                std::string(size_t(width - filled), '.').c_str(), int(f * 100.0), what.c_str());
   std::fflush(stderr);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "compare_reference.h"
 #include "dermis/image.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
@@ -65,6 +66,9 @@ Status run(const render::Options& options) {
   out.pixels = std::move(pixels.values);
   if (!device.info().originTopLeft) image::flipVertically(out);
   DERMIS_TRY(image::writeImage(options.out, out));
+  if (options.compareReference)
+    DERMIS_TRY(
+        render::printReferenceComparison(device, *renderer, id, scene, camera, settings, target, options));
   return okStatus();
 }
 

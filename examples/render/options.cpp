@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace dermis::render {
 using cli::optionError;
@@ -14,6 +15,7 @@ using cli::parseUnsigned;
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
+         "                     [--compare-reference [--mm-per-unit X] [--reference-spacing MM]]\n"
          "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
          "dermis-default.png\n"
@@ -27,7 +29,14 @@ const char* usage() {
          "  --light-texture N  light-texture size in texels, 16..8192; default 1024\n"
          "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs "
          "GPU\n"
-         "                     time of skinning + refinement, instead of rendering\n";
+         "                     time of skinning + refinement, instead of rendering\n"
+         "  --compare-reference  after rendering, print the light texture's and the image's error against "
+         "the\n"
+         "                     CPU reference (six-Gaussian skin profile, docs/accuracy.md) and the GPU time "
+         "per pass\n"
+         "  --mm-per-unit X    millimetres per scene unit for the reference; default 1000 (metres; the Lee\n"
+         "                     Perry-Smith head is 45)\n"
+         "  --reference-spacing MM  surface sample spacing of the reference; default 1\n";
 }
 
 Result<Options> parseOptions(const std::vector<std::string>& args) {
@@ -48,6 +57,15 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
     } else if (arg == "--stats") {
       options.stats = true;
+    } else if (arg == "--compare-reference") {
+      options.compareReference = true;
+    } else if (arg == "--mm-per-unit" || arg == "--reference-spacing") {
+      DERMIS_ASSIGN_OR_RETURN(std::string text, value());
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end || !(v > 0.0) || !std::isfinite(v))
+        return optionError(arg + " '" + text + "' is not a positive number");
+      (arg == "--mm-per-unit" ? options.millimetresPerUnit : options.referenceSpacingMm) = v;
     } else if (arg == "--flip-uv") {
       options.flipUv = true;
     } else if (arg == "--size") {

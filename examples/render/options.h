@@ -19,8 +19,11 @@ struct Options {
   double time = 0.0;     // animation time, seconds
   bool flipUv = false;   // the asset's UVs have a bottom-left origin
   std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
-  uint32_t lightTexture = 1024;  // light-texture texels per side
-  bool stats = false;            // print mesh sizes per level and skin + refine timings instead of rendering
+  uint32_t lightTexture = 1024;   // light-texture texels per side
+  bool stats = false;             // print mesh sizes per level and skin + refine timings instead of rendering
+  bool compareReference = false;  // print the error against the CPU reference and the GPU time per pass
+  double millimetresPerUnit = 1000.0;
+  double referenceSpacingMm = 1.0;
   bool help = false;
 };
 
