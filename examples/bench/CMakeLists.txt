@@ -1,10 +1,14 @@
-add_executable(dermis-bench main.cpp)
-target_link_libraries(dermis-bench PRIVATE dermis::dermis dermis::egl)
+# dermis-bench links no image library, so it runs where only the GL driver is present (the GPU machine). Its
+# sweep reads the embedded head, or glTF characters from the scene cache that dermis-bench-import (the same
+# program with dermis::import, for the build machine) writes next to the reference cache.
+set(DERMIS_BENCH_SOURCES main.cpp sweep.cpp scene_cache.cpp)
+add_executable(dermis-bench ${DERMIS_BENCH_SOURCES})
+target_link_libraries(dermis-bench PRIVATE dermis::dermis dermis::egl dermis_example_reference dermis_example_cli)
 dermis_set_warnings(dermis-bench)
-# The sweep (error against the CPU reference vs GPU time) reads any glTF, so it needs dermis::import; it is
-# compiled in only with the import build, and then dermis-bench links OpenImageIO's shared libraries too.
 if(TARGET dermis::import)
-  target_sources(dermis-bench PRIVATE sweep.cpp)
-  target_compile_definitions(dermis-bench PRIVATE DERMIS_BENCH_SWEEP)
-  target_link_libraries(dermis-bench PRIVATE dermis::import dermis_example_reference dermis_example_cli)
+  add_executable(dermis-bench-import ${DERMIS_BENCH_SOURCES})
+  target_link_libraries(dermis-bench-import PRIVATE dermis::dermis dermis::egl dermis::import
+    dermis_example_reference dermis_example_cli)
+  target_compile_definitions(dermis-bench-import PRIVATE DERMIS_BENCH_IMPORT)
+  dermis_set_warnings(dermis-bench-import)
 endif()

@@ -13,9 +13,7 @@
 #include "dermis/integrations/egl_context.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
-#ifdef DERMIS_BENCH_SWEEP
 #include "sweep.h"
-#endif
 
 namespace {
 
@@ -141,9 +139,7 @@ Status run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-#ifdef DERMIS_BENCH_SWEEP
   if (argc > 1 && std::string(argv[1]) == "sweep") return dermis::bench::runSweep(argc - 2, argv + 2);
-#endif
   auto options = parse(argc, argv);
   if (!options.ok()) {
     std::fprintf(stderr, "dermis-bench: %s\n", options.error().describe().c_str());

@@ -14,12 +14,15 @@
 
 #include "cli.h"
 #include "dermis/default_scene.h"
+#ifdef DERMIS_BENCH_IMPORT
 #include "dermis/import/gltf.h"
+#endif
 #include "dermis/integrations/egl_context.h"
 #include "dermis/rhi/owned.h"
 #include "dermis/skeleton.h"
 #include "final_image_compare.h"
 #include "reference_compare.h"
+#include "scene_cache.h"
 
 namespace dermis::bench {
 namespace {
@@ -173,7 +176,7 @@ struct LoadedScene {
   float radius = 1.0f;
 };
 
-Result<LoadedScene> loadScene(const SceneSpec& spec) {
+Result<LoadedScene> loadScene(const SceneSpec& spec, const fs::path& cacheDir) {
   LoadedScene s;
   s.lights = makeDefaultLights();
   s.character.name = spec.name;
@@ -185,19 +188,42 @@ Result<LoadedScene> loadScene(const SceneSpec& spec) {
     s.character.cage = makeDefaultHeadCage();
     bounds = s.character.cage.positions;
   } else {
-    import::ImportOptions importOptions;
-    importOptions.flipUvOrigin = spec.flipUv;
-    importOptions.loadTextures = false;
-    importOptions.log = [](const rhi::LogMessage&) {};
-    DERMIS_ASSIGN_OR_RETURN(import::ImportedCharacter imported, import::importGltf(spec.file, importOptions));
-    s.character.cage = std::move(imported.cage);
-    s.character.modelToWorld = imported.meshToWorld;
-    s.character.jointCount = uint32_t(imported.skeleton.skin.joints.size());
+    // The scene cache first (the GPU machine's build cannot read glTF), else the file itself, cached for it.
+    const fs::path sceneFile = cacheDir.empty() ? fs::path() : cacheDir / (spec.name + ".cage");
+    Result<CachedScene> cached = sceneFile.empty() || !fs::exists(sceneFile)
+                                     ? Result<CachedScene>(cli::optionError("no scene cache"))
+                                     : readSceneCache(sceneFile);
+    if (!cached.ok()) {
+#ifdef DERMIS_BENCH_IMPORT
+      import::ImportOptions importOptions;
+      importOptions.flipUvOrigin = spec.flipUv;
+      importOptions.loadTextures = false;
+      importOptions.log = [](const rhi::LogMessage&) {};
+      DERMIS_ASSIGN_OR_RETURN(import::ImportedCharacter imported,
+                              import::importGltf(spec.file, importOptions));
+      CachedScene fresh;
+      fresh.cage = std::move(imported.cage);
+      fresh.modelToWorld = imported.meshToWorld;
+      fresh.jointCount = uint32_t(imported.skeleton.skin.joints.size());
+      if (fresh.jointCount > 0)
+        fresh.jointMatrices =
+            jointMatrices(imported.skeleton,
+                          evaluatePose(imported.skeleton,
+                                       imported.animations.empty() ? nullptr : &imported.animations[0], 0.0));
+      if (!sceneFile.empty()) DERMIS_TRY(writeSceneCache(sceneFile, fresh));
+      cached = std::move(fresh);
+#else
+      return cli::optionError(spec.file.string() +
+                              ": this dermis-bench reads no glTF; run dermis-bench-import sweep "
+                              "with the same --reference-cache first (" +
+                              cached.error().message + ")");
+#endif
+    }
+    s.character.cage = std::move(cached->cage);
+    s.character.modelToWorld = cached->modelToWorld;
+    s.character.jointCount = cached->jointCount;
+    s.jointMatrices = std::move(cached->jointMatrices);
     if (s.character.jointCount > 0) {
-      s.jointMatrices =
-          jointMatrices(imported.skeleton,
-                        evaluatePose(imported.skeleton,
-                                     imported.animations.empty() ? nullptr : &imported.animations[0], 0.0));
       DERMIS_ASSIGN_OR_RETURN(SkinnedVertices posed,
                               skinVertices(s.character.cage.positions, {}, s.character.cage.joints,
                                            s.character.cage.weights, s.jointMatrices));
@@ -307,7 +333,7 @@ Status sweep(const Options& o) {
                            true,        glm::vec4(0)};
 
   for (const SceneSpec& spec : o.scenes) {
-    DERMIS_ASSIGN_OR_RETURN(LoadedScene scene, loadScene(spec));
+    DERMIS_ASSIGN_OR_RETURN(LoadedScene scene, loadScene(spec, o.cacheDir));
     const Camera camera = frameCamera(scene);
     for (uint32_t level : o.levels) {
       scene.character.subdivision.level = level;
