@@ -54,6 +54,7 @@ struct Options {
   uint32_t image = 1024;
   fs::path cacheDir;
   fs::path csv = "dermis-sweep.csv";
+  bool help = false;
 };
 
 const char* kUsage =
@@ -93,7 +94,9 @@ Result<Options> parse(int argc, char** argv) {
       if (i + 1 >= argc) return cli::optionError(arg + " needs a value");
       return std::string(argv[++i]);
     };
-    if (arg == "--scene") {
+    if (arg == "--help" || arg == "-h") {
+      o.help = true;
+    } else if (arg == "--scene") {
       DERMIS_ASSIGN_OR_RETURN(std::string v, value());
       if (v == "default")
         o.scenes.push_back({"default-head", {}, kDefaultHeadMmPerUnit, false});
@@ -438,6 +441,10 @@ int runSweep(int argc, char** argv) {
   if (!options.ok()) {
     std::fprintf(stderr, "dermis-bench sweep: %s\n%s", options.error().describe().c_str(), kUsage);
     return 2;
+  }
+  if (options->help) {
+    std::fputs(kUsage, stdout);
+    return 0;
   }
   Status status = sweep(options.value());
   if (!status.ok()) {
