@@ -20,6 +20,8 @@ packages=(
   libgtest-dev libgmock-dev
   # the accuracy plot of dermis-bench sweep (scripts/plot_accuracy.py)
   python3-matplotlib
+  # fuzzing (scripts/fuzz.sh): clang 14 with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev libfuzzer-14-dev
 )
 
 missing=()

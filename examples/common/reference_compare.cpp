@@ -70,6 +70,8 @@ Result<FrameMeasurement> measureFrame(rhi::Device& device, Renderer& renderer, C
                                       RenderSettings settings, const FrameTarget& target,
                                       const reference::ReferenceLight& reference, uint32_t frames) {
   settings.timestamps = true;
+  settings.reuseUnchangedLighting = false;     // every frame renders the whole chain
+  settings.directLightingWithoutBlur = false;  // a light texture to read back, blurred or not
   std::map<std::string, std::vector<double>> samples;
   std::vector<std::string> order;
   for (uint32_t f = 0; f < frames + 2; ++f) {

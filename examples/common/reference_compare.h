@@ -44,7 +44,8 @@ struct FrameMeasurement {
   double totalMs = 0.0;
 };
 
-// Records `frames` timed frames (after 2 warm-up frames) with `settings` (timestamps forced on), reads back
+// Records `frames` timed frames (after 2 warm-up frames) with `settings` (timestamps on, every frame renders
+// the light texture: no reuse of an unchanged one, no direct lighting without blur), reads back
 // the character's unblurred and blurred light textures of the last one and compares them with `reference`.
 Result<FrameMeasurement> measureFrame(rhi::Device& device, Renderer& renderer, CharacterId id,
                                       const Camera& camera, std::span<const Light> lights,

@@ -15,8 +15,10 @@ using cli::parseUnsigned;
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
+         "                     [--explain] [--no-shadows] [--no-blur] [--backend gl|vulkan]\n"
          "                     [--compare-reference [--mm-per-unit X] [--reference-spacing MM]]\n"
-         "  Renders a scene headless (OpenGL 4.5 through EGL) and writes the final image.\n"
+         "  Renders a scene headless and writes the final image.\n"
+         "  --backend API      gl (OpenGL 4.5 through EGL, the default) or vulkan (Vulkan 1.3)\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
          "dermis-default.png\n"
          "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
@@ -30,6 +32,10 @@ const char* usage() {
          "  --stats            print vertex/triangle counts per level 0..L and, for skinned scenes, CPU vs "
          "GPU\n"
          "                     time of skinning + refinement, instead of rendering\n"
+         "  --explain          print the frame plan: passes (and why each left-out one is), resources with\n"
+         "                     sizes and memory, shader variants\n"
+         "  --no-shadows       no shadow map (RenderSettings::shadows off)\n"
+         "  --no-blur          no subsurface blur: the final pass lights directly, no light texture\n"
          "  --compare-reference  after rendering, print the light texture's and the image's error against "
          "the\n"
          "                     CPU reference (six-Gaussian skin profile, docs/accuracy.md) and the GPU time "
@@ -55,6 +61,11 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.scene, value());
     } else if (arg == "--material") {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
+    } else if (arg == "--backend") {
+      DERMIS_ASSIGN_OR_RETURN(std::string backend, value());
+      if (backend != "gl" && backend != "vulkan")
+        return optionError("--backend '" + backend + "' is neither gl nor vulkan");
+      options.vulkan = backend == "vulkan";
     } else if (arg == "--stats") {
       options.stats = true;
     } else if (arg == "--compare-reference") {
@@ -66,6 +77,12 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       if (end == text.c_str() || *end || !(v > 0.0) || !std::isfinite(v))
         return optionError(arg + " '" + text + "' is not a positive number");
       (arg == "--mm-per-unit" ? options.millimetresPerUnit : options.referenceSpacingMm) = v;
+    } else if (arg == "--explain") {
+      options.explain = true;
+    } else if (arg == "--no-shadows") {
+      options.shadows = false;
+    } else if (arg == "--no-blur") {
+      options.blur = false;
     } else if (arg == "--flip-uv") {
       options.flipUv = true;
     } else if (arg == "--size") {

@@ -24,6 +24,10 @@ struct Options {
   bool compareReference = false;  // print the error against the CPU reference and the GPU time per pass
   double millimetresPerUnit = 1000.0;
   double referenceSpacingMm = 1.0;
+  bool explain = false;  // print the frame plan (passes, resources, shader variants) before rendering
+  bool shadows = true;   // RenderSettings::shadows
+  bool blur = true;      // RenderSettings::blur (off: direct lighting in the final pass)
+  bool vulkan = false;   // --backend vulkan: Vulkan (own instance and device) instead of OpenGL/EGL
   bool help = false;
 };
 

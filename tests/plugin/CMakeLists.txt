@@ -47,7 +47,7 @@ endif()
 # Dilation and Poisson-disc blur passes against their CPU references. They use the passes' classes directly.
 add_library(dermis_blur_test_support STATIC blur_reference.cpp light_texture_support.cpp)
 target_include_directories(dermis_blur_test_support PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_test_support)
+target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_checked_gl_device)
 dermis_set_warnings(dermis_blur_test_support)
 
 dermis_add_test(dermis_dilation_gl_tests LABEL gl
@@ -81,3 +81,21 @@ dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
 dermis_add_test(dermis_diffusion_profile_tests LABEL unit
   SOURCES diffusion_profile_test.cpp
   LIBRARIES dermis::dermis)
+
+# The frame plan: what each scene leaves out, reuse across frames, shared and coverage-sized resources (no GPU).
+dermis_add_test(dermis_frame_plan_mock_tests LABEL unit
+  SOURCES frame_plan_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)
+
+# The final pass's direct lighting (no blur, no light texture) against the texture-space path it replaces.
+dermis_add_test(dermis_direct_lighting_gl_tests LABEL gl
+  SOURCES direct_lighting_gl_test.cpp
+  LIBRARIES dermis::dermis dermis::egl dermis_test_support)
+# Allocation failure and device loss on the mock RHI: errors from the call that met them, nothing leaked.
+dermis_add_test(dermis_device_faults_mock_tests LABEL unit
+  SOURCES device_faults_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)
+# The same on the GL backend (llvmpipe), with GL_OUT_OF_MEMORY and context resets injected through the loader.
+dermis_add_test(dermis_device_faults_gl_tests LABEL gl
+  SOURCES device_faults_gl_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_gl dermis::egl dermis::glad)

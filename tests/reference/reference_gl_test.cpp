@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "checked_gl_device.h"
 #include "dermis/default_scene.h"
-#include "dermis/integrations/egl_context.h"
 #include "dermis/rhi/owned.h"
 #include "reference_compare.h"
 
@@ -18,7 +18,7 @@ constexpr double kMmPerUnit = 1000.0;  // the embedded head read as metres, as d
 
 struct ReferenceGl : ::testing::Test {
   static void SetUpTestSuite() {
-    auto created = egl::createHeadlessGlDevice();
+    auto created = createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = new egl::HeadlessGl(std::move(created.value()));
   }

@@ -90,6 +90,8 @@ ErrorCode errorCodeFor(MessageId id) {
     case MessageId::DeviceOutOfMemory:
       return ErrorCode::OutOfMemory;
     case MessageId::DeviceVersionTooLow:
+    case MessageId::DeviceNoVulkanDevice:
+    case MessageId::DeviceMissingFeature:
     case MessageId::QueryUnsupported:
       return ErrorCode::Unsupported;
     case MessageId::ShaderCompileFailed:
@@ -147,6 +149,18 @@ ErrorCode errorCodeFor(MessageId id) {
     case MessageId::CmdFormatMismatch:
     case MessageId::CmdListReused:
       return ErrorCode::InvalidUsage;
+    // The GL backend's host-texture imports; the mock raises none of them.
+    case MessageId::GlImportWrongDevice:
+    case MessageId::GlImportNotTexture:
+    case MessageId::GlImportMismatch:
+      return ErrorCode::InvalidArgument;
+    case MessageId::GlImportChanged:
+      return ErrorCode::InvalidUsage;
+    // The Vulkan backend's host-image checks and validation-layer reports; the mock raises none of them.
+    case MessageId::CmdHostImageInvalid:
+      return ErrorCode::InvalidUsage;
+    case MessageId::DeviceValidationMessage:
+      return ErrorCode::Backend;
     case MessageId::None:
     case MessageId::DeviceLoaderFailed:
     case MessageId::DeviceBackendError:
