@@ -45,7 +45,7 @@ struct Options {
   std::vector<SceneSpec> scenes;
   std::vector<uint32_t> levels{1};
   std::vector<uint32_t> sizes{512, 1024};
-  std::vector<uint32_t> taps{8, 16, 32, 64};
+  std::vector<uint32_t> taps;        // empty: each kernel's own (compare::kernels())
   std::vector<std::string> kernels;  // empty: all
   double spacingMm = 0.5;
   bool burley = false;
@@ -62,7 +62,10 @@ const char* kUsage =
     "                          [--levels L,..] [--sizes N,..] [--taps N,..] [--kernels NAME,..]\n"
     "                          [--profile six-gaussian|burley] [--spacing MM] [--no-shadows] [--frames N]\n"
     "                          [--image N] [--reference-cache DIR] [--csv FILE]\n"
-    "  default scenes: the embedded head and, when found, ../shared/assets/lee-perry-smith-head (lps)\n";
+    "  default scenes: the embedded head and, when found, ../shared/assets/lee-perry-smith-head (lps)\n"
+    "  kernels: poisson-disc (taps 8,16,32,64), separable-sum-of-gaussians and separable-gaussian (taps\n"
+    "  3,7,15 per 1D pass); --taps keeps only the listed counts; every kernel follows --profile, as the\n"
+    "  reference does\n";
 
 fs::path leePerrySmithPath() {
   const char* env = std::getenv("DERMIS_ASSETS_DIR");
@@ -183,6 +186,7 @@ Result<LoadedScene> loadScene(const SceneSpec& spec, const fs::path& cacheDir) {
   LoadedScene s;
   s.lights = makeDefaultLights();
   s.character.name = spec.name;
+  s.character.millimetresPerUnit = float(spec.mmPerUnit);  // the stretch map's scale, as the reference's
   // White, with no blur-size map: the sweep measures the kernels against the profile, and the artist's map
   // would scale them away from it on purpose.
   s.character.material = Material{};
@@ -304,12 +308,16 @@ Status sweep(const Options& o) {
 
   std::vector<const compare::Kernel*> kernels;
   for (const compare::Kernel& k : compare::kernels())
-    if (o.kernels.empty() || std::find(o.kernels.begin(), o.kernels.end(), k.name) != o.kernels.end())
+    if (o.kernels.empty() || std::find(o.kernels.begin(), o.kernels.end(), k.name()) != o.kernels.end())
       kernels.push_back(&k);
   if (kernels.empty()) return cli::optionError("--kernels names no known kernel");
+  // --taps picks among each kernel's tap counts; without it every kernel runs at all of its own.
+  auto measured = [&](uint32_t taps) {
+    return o.taps.empty() || std::find(o.taps.begin(), o.taps.end(), taps) != o.taps.end();
+  };
   size_t settingsPerTexture = 0;
   for (const compare::Kernel* k : kernels)
-    for (uint32_t t : o.taps) settingsPerTexture += std::count(k->taps.begin(), k->taps.end(), t);
+    for (uint32_t t : k->taps) settingsPerTexture += measured(t) ? 1 : 0;
   const size_t total = o.scenes.size() * o.levels.size() * o.sizes.size() * (settingsPerTexture + 1);
   size_t done = 0;
   size_t computed = 0, reused = 0;
@@ -383,13 +391,13 @@ Status sweep(const Options& o) {
         DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(scene.character));
         if (!scene.jointMatrices.empty()) DERMIS_TRY(renderer->setJointMatrices(id, scene.jointMatrices));
         for (const compare::Kernel* kernel : kernels)
-          for (uint32_t taps : o.taps) {
-            if (std::find(kernel->taps.begin(), kernel->taps.end(), taps) == kernel->taps.end()) continue;
-            progressBar(done, total, what + " " + kernel->name + " " + std::to_string(taps), 0.0);
+          for (uint32_t taps : kernel->taps) {
+            if (!measured(taps)) continue;
+            progressBar(done, total, what + " " + kernel->name() + " " + std::to_string(taps), 0.0);
             RenderSettings settings;
             settings.shadows = o.shadows;
             settings.specular = false;
-            kernel->apply(settings, profile, mmPerTexel, taps);
+            compare::applyKernel(settings, profile, kernel->kernel, taps);
             DERMIS_ASSIGN_OR_RETURN(compare::FrameMeasurement m,
                                     compare::measureFrame(device, *renderer, id, camera, scene.lights,
                                                           settings, target, ref, o.frames));
@@ -398,7 +406,7 @@ Status sweep(const Options& o) {
                                                              camera, scene.lights, ref, o.image, o.image));
             ++done;
             const reference::LightTextureError& e = m.error;
-            csv << spec.name << ',' << level << ',' << size << ',' << kernel->name << ',' << taps << ','
+            csv << spec.name << ',' << level << ',' << size << ',' << kernel->name() << ',' << taps << ','
                 << mmPerTexel << ',' << e.interior.x << ',' << e.interior.y << ',' << e.interior.z << ','
                 << e.seam.x << ',' << e.seam.y << ',' << e.seam.z << ',' << image.x << ',' << image.y << ','
                 << image.z << ',' << e.energyRatio.x << ',' << e.energyRatio.y << ',' << e.energyRatio.z
@@ -407,10 +415,10 @@ Status sweep(const Options& o) {
                 << ',' << passMs(m, "dilation") << ',' << passMs(m, "blur") << ',' << passMs(m, "final")
                 << ',' << m.totalMs << '\n';
             std::snprintf(line, sizeof line,
-                          "%-16s %2u %5u %-13s %3u | %7.4f %7.4f %7.4f | %7.4f %7.4f %7.4f | %7.4f %7.4f "
+                          "%-16s %2u %5u %-26s %3u | %7.4f %7.4f %7.4f | %7.4f %7.4f %7.4f | %7.4f %7.4f "
                           "%7.4f | %6.4f | "
                           "%8.3f %8.3f",
-                          spec.name.c_str(), level, size, kernel->name, taps, e.interior.x, e.interior.y,
+                          spec.name.c_str(), level, size, kernel->name(), taps, e.interior.x, e.interior.y,
                           e.interior.z, e.seam.x, e.seam.y, e.seam.z, image.x, image.y, image.z,
                           (e.energyRatio.x + e.energyRatio.y + e.energyRatio.z) / 3.0, passMs(m, "blur"),
                           m.totalMs);
@@ -421,7 +429,7 @@ Status sweep(const Options& o) {
   }
   csv.close();
   std::fprintf(stderr, "\n");
-  std::printf("%-16s %2s %5s %-13s %3s | %-23s | %-23s | %-23s | %6s | %8s %8s\n", "scene", "L", "size",
+  std::printf("%-16s %2s %5s %-26s %3s | %-23s | %-23s | %-23s | %6s | %8s %8s\n", "scene", "L", "size",
               "kernel", "taps", "interior rel. RMSE rgb", "seam band rel. RMSE rgb", "final image rel. RMSE",
               "energy", "blur ms", "total ms");
   for (const std::string& row : table) std::printf("%s\n", row.c_str());

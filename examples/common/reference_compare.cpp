@@ -9,39 +9,24 @@
 #include "dermis/subdiv.h"
 
 namespace dermis::compare {
-namespace {
-
-// E[r^2] of the Poisson disc's weights over the unit disc, w = exp(-r^2 / (2 * 0.5^2)) (poisson_disc.h):
-// ∫0^1 r^2 w r dr / ∫0^1 w r dr = (1/4 - 3/4 e^-2) / ((1 - e^-2) / 2).
-const double kPoissonSecondMoment = (0.25 - 0.75 * std::exp(-2.0)) / (0.5 * (1.0 - std::exp(-2.0)));
-
-glm::dvec3 profileSecondMoment(const DiffusionProfile& profile) {
-  if (profile.kind == ProfileKind::BurleyNormalized) {
-    // ∫ r^2 R dA = ∫ r^2 (e^{-r/d} + e^{-r/3d}) / 4d dr = (2 d^3 + 54 d^3) / 4d = 14 d^2.
-    return 14.0 * profile.shapeDistanceMm * profile.shapeDistanceMm;
-  }
-  glm::dvec3 m(0.0);
-  for (const GaussianTerm& g : profile.gaussians) m += g.weight * (2.0 * g.varianceMm2);
-  return m;
-}
-
-}  // namespace
-
-void applyPoissonDiscForProfile(RenderSettings& settings, const DiffusionProfile& profile, double mmPerTexel,
-                                uint32_t taps) {
-  const glm::dvec3 radiusMm = glm::sqrt(profileSecondMoment(profile) / kPoissonSecondMoment);
-  const double red = radiusMm.x / mmPerTexel;
-  settings.blurTaps = taps;
-  settings.blurRadiusTexels = float(std::min(red, 4096.0));
-  settings.blurChannelScale = glm::vec3(1.0f, float(radiusMm.y / radiusMm.x), float(radiusMm.z / radiusMm.x));
-}
-
 std::span<const Kernel> kernels() {
-  // The kernels engineer's SumOfGaussians and cheaper kernels join here (RenderSettings::blurKernel).
+  // The separable kernels take odd 3..31 taps per 1D pass; 3, 7 (d'Eon & Luebke's) and 15 span the range.
   static const Kernel table[] = {
-      {"poisson-disc", applyPoissonDiscForProfile, {8, 16, 32, 64}},
+      {BlurKernel::PoissonDisc, {8, 16, 32, 64}},
+      {BlurKernel::SeparableSumOfGaussians, {3, 7, 15}},
+      {BlurKernel::SeparableGaussian, {3, 7, 15}},
   };
   return table;
+}
+
+void applyKernel(RenderSettings& settings, const DiffusionProfile& profile, BlurKernel kernel,
+                 uint32_t taps) {
+  settings.profile = profile;
+  settings.blurKernel = kernel;
+  if (kernel == BlurKernel::PoissonDisc)
+    settings.blurTaps = taps;
+  else
+    settings.gaussianTaps = taps;
 }
 
 Result<RenderMesh> posedRenderMesh(const CharacterDesc& character, std::span<const glm::mat4> jointMatrices) {

@@ -1,5 +1,5 @@
 // What dermis-bench's sweep and dermis-render --compare-reference share: the character's refined, posed mesh
-// on the CPU (what the GPU draws), the blur settings derived from a diffusion profile, the kernel table, and
+// on the CPU (what the GPU draws), the kernel table and the blur settings for a diffusion profile, and
 // one timed frame read back and measured against the CPU reference (dermis::reference).
 #pragma once
 
@@ -22,21 +22,19 @@ Result<RenderMesh> posedRenderMesh(const CharacterDesc& character, std::span<con
 // Millimetres per light-texture texel: the square root of the median covered texel's surface area.
 double millimetresPerTexel(const reference::ReferenceLight& reference);
 
-// A GPU kernel the sweep measures. The list is one table (kernels()); every entry shares the rest of the
-// frame.
+// A GPU kernel the sweep measures, with the tap counts it measures it at. kernels() lists every
+// BlurKernel.
 struct Kernel {
-  const char* name;
-  // Sets the blur of `settings` for `profile` at `mmPerTexel`, with `taps` taps.
-  void (*apply)(RenderSettings& settings, const DiffusionProfile& profile, double mmPerTexel, uint32_t taps);
-  std::vector<uint32_t> taps;  // tap counts it accepts
+  BlurKernel kernel;
+  std::vector<uint32_t> taps;
+  const char* name() const { return blurKernelName(kernel); }
 };
 std::span<const Kernel> kernels();
 
-// Red's disc radius in texels and the green and blue scales of the talk's Poisson disc, matched to the
-// profile's second moment ∫ r^2 R dA per channel (the disc's Gaussian tap weights, sigma = 0.5 of the radius,
-// give E[r^2] = 0.3435 radius^2).
-void applyPoissonDiscForProfile(RenderSettings& settings, const DiffusionProfile& profile, double mmPerTexel,
-                                uint32_t taps);
+// Sets the blur of `settings` to `kernel` with `taps` taps (blurTaps or gaussianTaps) following `profile`,
+// the profile the reference convolves with; the radii in texels come from the profile and each character's
+// stretch map (CharacterDesc::millimetresPerUnit).
+void applyKernel(RenderSettings& settings, const DiffusionProfile& profile, BlurKernel kernel, uint32_t taps);
 
 struct FrameMeasurement {
   reference::LightTextureError error;

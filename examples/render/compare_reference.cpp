@@ -16,6 +16,7 @@ Status printReferenceComparison(rhi::Device& device, Renderer& renderer, Charact
   reference::ReferenceScene referenceScene{&mesh, scene.character.modelToWorld, scene.lights,
                                            options.millimetresPerUnit};
   reference::ReferenceOptions referenceOptions;
+  referenceOptions.profile = settings.profile;  // the profile the render's blur follows
   referenceOptions.spacingMm = options.referenceSpacingMm;
   referenceOptions.irradiance.shadows = settings.shadows;
   referenceOptions.irradiance.faceShadowFactor = settings.faceShadowFactor;

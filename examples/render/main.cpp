@@ -47,6 +47,7 @@ Status run(const render::Options& options) {
   rhi::Device& device = backend.device();
   std::fprintf(stderr, "dermis-render: %s, %s\n", device.info().name.c_str(), device.info().version.c_str());
   DERMIS_ASSIGN_OR_RETURN(render::Scene scene, render::loadScene(options));
+  scene.character.millimetresPerUnit = float(options.millimetresPerUnit);
   if (options.stats) return render::printStats(device, scene, options.level);
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
   DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(scene.character));
@@ -56,6 +57,14 @@ Status run(const render::Options& options) {
   const bool png = std::filesystem::path(options.out).extension() != ".exr";
   RenderSettings settings;
   settings.toneMap = png;
+  settings.blurKernel = options.kernel;
+  if (options.burley) settings.profile = DiffusionProfile::burleySkin();
+  if (options.taps != 0) {
+    if (options.kernel == BlurKernel::PoissonDisc)
+      settings.blurTaps = options.taps;
+    else
+      settings.gaussianTaps = options.taps;
+  }
   settings.shadows = options.shadows;
   settings.blur = options.blur;
   const rhi::Format colorFormat = png ? rhi::Format::RGBA8_SRGB : rhi::Format::RGBA16F;

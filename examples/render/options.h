@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dermis/frame.h"
 #include "dermis/result.h"
 
 namespace dermis::render {
@@ -19,8 +20,11 @@ struct Options {
   double time = 0.0;     // animation time, seconds
   bool flipUv = false;   // the asset's UVs have a bottom-left origin
   std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
-  uint32_t lightTexture = 1024;   // light-texture texels per side
-  bool stats = false;             // print mesh sizes per level and skin + refine timings instead of rendering
+  uint32_t lightTexture = 1024;  // light-texture texels per side
+  BlurKernel kernel = BlurKernel::PoissonDisc;
+  bool burley = false;  // Burley's profile (burleySkin) instead of the six-Gaussian skin fit
+  uint32_t taps = 0;    // the kernel's taps (Poisson disc, or per 1D pass); 0: the settings' default
+  bool stats = false;   // print mesh sizes per level and skin + refine timings instead of rendering
   bool compareReference = false;  // print the error against the CPU reference and the GPU time per pass
   double millimetresPerUnit = 1000.0;
   double referenceSpacingMm = 1.0;

@@ -67,7 +67,11 @@ using rhi::Status;
   X(ProfileInvalid, 3600, "profile.invalid")                      \
   X(ReferenceSettings, 3601, "reference.settings")                \
   X(ReferenceCache, 3602, "reference.cache")                      \
-  X(ReferenceMismatch, 3603, "reference.mismatch")
+  X(ReferenceMismatch, 3603, "reference.mismatch")                \
+  /* blur kernels and stretch map: 3625-3649 */                   \
+  X(KernelSettings, 3625, "kernel.settings")                      \
+  X(KernelMillimetresPerUnit, 3626, "kernel.mm_per_unit")         \
+  X(KernelProfileFit, 3627, "kernel.profile_fit")
 
 enum class MessageId : uint32_t {
 #define DERMIS_MESSAGE_ENUM(name, number, text) name = number,

@@ -12,6 +12,7 @@
 #include "core/gpu_material.h"
 #include "core/light_texture_inputs.h"
 #include "passes/dilation_pass.h"
+#include "passes/gaussian_blur_pass.h"
 
 namespace dermis {
 
@@ -31,6 +32,14 @@ struct Character {
   uint32_t maxLightWidth = 0, maxLightHeight = 0;
   uint32_t minLightExtent = 0;
   float lightTexelsPerPixel = 2.0f;
+
+  // The blur's stretch map (core/character_blur.h): rasterised, and dilated with the light's band.
+  float millimetresPerUnit = 1000.0f;
+  double finestMmPerTexelModel = 0.0;  // StretchPass::finestMmPerTexel of the rest mesh, before modelToWorld
+  rhi::OwnedTexture stretchRaw, stretch;
+  bool stretchStale = true;                   // set by addCharacter, a changed transform and every new pose
+  uint32_t stretchBand = 0;                   // the dilation band `stretch` was made with (0: not dilated)
+  GaussianBlurPass::Scratch gaussianScratch;  // created on the first frame with a separable kernel
 
   // The textures the texture-space passes write, all lightWidth x lightHeight; each exists only while the
   // frame plan uses it (the plan frees what it stops using and reallocates on a size change).

@@ -41,8 +41,15 @@ Result<rhi::OwnedTexture> lightLikeTexture(rhi::Device& device, const Character&
                                         c.name + suffix}));
 }
 
+Result<rhi::OwnedTexture> stretchTexture(rhi::Device& device, const Character& c, rhi::TextureUsage usage,
+                                         const char* suffix) {
+  return rhi::own(device, device.createTexture({c.lightWidth, c.lightHeight, 1, StretchPass::kFormat,
+                                                usage | rhi::TextureUsage::Sampled, c.name + suffix}));
+}
+
 // Makes the character's textures those `plan` uses: the light texture at the planned size (none with direct
-// lighting), the dilation target and seeds only while it dilates, the blur target only while it blurs. A size
+// lighting), the dilation target and seeds only while it dilates, the blur target and stretch maps only while
+// it blurs (and the Gaussian scratch while a separable kernel does). A size
 // change reallocates all of them; textures the plan stops using are freed. Whatever changes, the cached
 // lighting is forgotten.
 Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan) {
@@ -54,6 +61,10 @@ Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan)
     c.dilated.reset();
     c.blurred.reset();
     c.seeds = {};
+    c.stretchRaw.reset();
+    c.stretch.reset();
+    c.stretchStale = true;
+    c.gaussianScratch = {};
     c.lit.reset();
     c.lightWidth = plan.lightWidth;
     c.lightHeight = plan.lightHeight;
@@ -74,12 +85,27 @@ Status fitTextures(rhi::Device& device, Character& c, const CharacterPlan& plan)
   }
   if (!blurs && c.blurred) {
     c.blurred.reset();
+    c.stretchRaw.reset();
+    c.stretch.reset();
+    c.stretchStale = true;
     c.lit.reset();
   } else if (blurs && !c.blurred) {
     // Both usages, so switching the implementation between frames needs no reallocation.
     DERMIS_ASSIGN_OR_RETURN(
         c.blurred, lightLikeTexture(device, c, rhi::TextureUsage::Storage | rhi::TextureUsage::RenderTarget,
                                     ".blurred"));
+    DERMIS_ASSIGN_OR_RETURN(c.stretchRaw,
+                            stretchTexture(device, c, rhi::TextureUsage::RenderTarget, ".stretch_raw"));
+    DERMIS_ASSIGN_OR_RETURN(c.stretch, stretchTexture(device, c, rhi::TextureUsage::Storage, ".stretch"));
+    c.stretchStale = true;
+  }
+  // The separable kernels' scratch, only while one of them blurs.
+  const bool separable = blurs && plan.blurKernel != BlurKernel::PoissonDisc;
+  if (!separable) {
+    c.gaussianScratch = {};
+  } else if (!c.gaussianScratch.sum) {
+    DERMIS_ASSIGN_OR_RETURN(c.gaussianScratch,
+                            GaussianBlurPass::createScratch(device, c.lightWidth, c.lightHeight, c.name));
   }
   return okStatus();
 }
@@ -156,6 +182,7 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
   // whole frame recorded without error: a host drops a failed list, and nothing may then claim its results.
   std::vector<std::pair<Character*, const LightTextureInputs*>> lit;
   std::vector<Character*> skinned;
+  std::vector<std::pair<Character*, uint32_t>> stretched;  // and the band each stretch map was dilated by
   bool firstCharacter = true;
   for (size_t index = 0; index < plan.characters.size(); ++index) {
     const CharacterPlan& p = plan.characters[index];
@@ -206,28 +233,24 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
       timer.run("texture_light", [&] { r.textureLight.record(list, light); });
     }
     if (p.runs(PlannedPass::Dilation)) {
-      const uint32_t band =
-          uint32_t(std::ceil(p.blurRadiusTexels *
-                             std::max({settings.blurChannelScale.x, settings.blurChannelScale.y,
-                                       settings.blurChannelScale.z, 0.0f}))) +
-          2;
-      DilationPass::Inputs dilate{
-          c.light.get(), c.dilated.get(), c.seeds.ping.get(),       c.seeds.pong.get(),
-          c.lightWidth,  c.lightHeight,   p.keepsBlurred ? band : 2};
+      DilationPass::Inputs dilate{c.light.get(), c.dilated.get(), c.seeds.ping.get(),  c.seeds.pong.get(),
+                                  c.lightWidth,  c.lightHeight,   p.dilationBandTexels};
       timer.run("dilation", [&] { r.dilation.record(list, dilate); });
     }
-    // The one place the blur is invoked; the plan's blur entry names its variant.
+    // The stretch map reuses the seeds the light's dilation just left, so it follows the dilation.
+    if (p.runs(PlannedPass::Stretch)) {
+      timer.run("stretch", [&] { r.blur.recordStretch(list, r.dilation, c, planned.blur, p.keepsDilated); });
+      stretched.emplace_back(&c, p.keepsDilated ? planned.blur.bandTexels : 0);
+    }
+    // The one place the blur is invoked; the plan's blur entry names its kernel.
     if (p.runs(PlannedPass::Blur)) {
-      DERMIS_ASSIGN_OR_RETURN(
-          const BlurPass* blur,
-          r.blurPass(p.blurFragment ? BlurPass::Variant::Fragment : BlurPass::Variant::Compute, p.blurTaps));
-      BlurPass::Inputs inputs{c.dilated ? c.dilated.get() : c.light.get(),
-                              c.blurred.get(),
-                              c.lightWidth,
-                              c.lightHeight,
-                              p.blurRadiusTexels,
-                              settings.blurChannelScale};
-      timer.run("blur", [&] { blur->record(list, inputs); });
+      DERMIS_TRY(r.blur.prepare(device, r.shaders, settings));
+      Status blurred = okStatus();
+      timer.run("blur", [&] {
+        blurred = r.blur.record(list, device, r.shaders, c, settings, planned.blur,
+                                c.dilated ? c.dilated.get() : c.light.get(), p.keepsDilated);
+      });
+      DERMIS_TRY(blurred);
     }
     // The texture the final pass reads: the last the texture-space chain writes, this frame or a reused one.
     rhi::TextureHandle diffuse = c.blurred ? c.blurred.get() : c.dilated ? c.dilated.get() : c.light.get();
@@ -270,6 +293,10 @@ Status Renderer::recordFrame(rhi::CommandList& list, const Camera& camera, std::
   DERMIS_TRY(list.status());
   for (auto& [character, inputs] : lit) character->lit = *inputs;
   for (Character* character : skinned) character->skinnedPoseVersion = character->poseVersion;
+  for (auto& [character, band] : stretched) {
+    character->stretchStale = false;
+    character->stretchBand = band;
+  }
   return okStatus();
 }
 

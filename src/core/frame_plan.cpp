@@ -30,11 +30,9 @@ Status checkSettings(const RenderSettings& s) {
                std::to_string(TextureLightPass::kMaxPcfTaps));
   if (!(s.faceShadowFactor >= 0.0f && s.faceShadowFactor <= 1.0f))
     return bad("faceShadowFactor must be in [0, 1]");
-  if (!(s.blurRadiusTexels >= 0.0f && s.blurRadiusTexels <= 4096.0f))
-    return bad("blurRadiusTexels must be in [0, 4096]");
-  for (int c = 0; c < 3; ++c)
-    if (!(s.blurChannelScale[c] >= 0.0f && s.blurChannelScale[c] <= 16.0f))
-      return bad("blurChannelScale components must be in [0, 16]");
+  if (s.blur) {
+    DERMIS_TRY(checkBlurSettings(s));
+  }
   if (!(s.forwardScatter >= 0.0f && std::isfinite(s.forwardScatter)))
     return bad("forwardScatter must be >= 0");
   return okStatus();
@@ -78,9 +76,22 @@ uint32_t lightTextureShift(const Character& c, float diameter) {
   return shift;
 }
 
+// "blur.poisson-disc.compute.16taps", "blur.separable-sum-of-gaussians.7taps".
 std::string blurVariant(const RenderSettings& s) {
+  const std::string kernel = std::string("blur.") + blurKernelName(s.blurKernel) + ".";
+  if (s.blurKernel != BlurKernel::PoissonDisc) return kernel + std::to_string(s.gaussianTaps) + "taps";
   const bool fragment = s.blurImplementation == RenderSettings::BlurImplementation::Fragment;
-  return std::string("blur.") + (fragment ? "fragment." : "compute.") + std::to_string(s.blurTaps) + "taps";
+  return kernel + (fragment ? "fragment." : "compute.") + std::to_string(s.blurTaps) + "taps";
+}
+
+bool sameProfile(const DiffusionProfile& a, const DiffusionProfile& b) {
+  if (a.kind != b.kind || a.shapeDistanceMm != b.shapeDistanceMm || a.gaussians.size() != b.gaussians.size())
+    return false;
+  for (size_t i = 0; i < a.gaussians.size(); ++i)
+    if (a.gaussians[i].varianceMm2 != b.gaussians[i].varianceMm2 ||
+        a.gaussians[i].weight != b.gaussians[i].weight)
+      return false;
+  return true;
 }
 
 std::string shaderVariant(const char* shader, const std::vector<std::string>& defines) {
@@ -109,8 +120,8 @@ bool operator==(const LightTextureInputs& a, const LightTextureInputs& b) {
   return a.poseVersion == b.poseVersion && a.transformVersion == b.transformVersion &&
          a.shadows == b.shadows && a.shadowMapSize == b.shadowMapSize && a.shadowPcfTaps == b.shadowPcfTaps &&
          a.faceShadowFactor == b.faceShadowFactor && a.dilation == b.dilation && a.blur == b.blur &&
-         a.blurFragment == b.blurFragment && a.blurTaps == b.blurTaps &&
-         a.blurRadiusTexels == b.blurRadiusTexels && a.blurChannelScale == b.blurChannelScale &&
+         a.blurFragment == b.blurFragment && a.blurKernel == b.blurKernel && a.blurTaps == b.blurTaps &&
+         a.gaussianTaps == b.gaussianTaps && sameProfile(a.profile, b.profile) &&
          a.forwardScatter == b.forwardScatter && a.cameraPosition == b.cameraPosition && a.width == b.width &&
          a.height == b.height;
 }
@@ -127,6 +138,8 @@ const char* plannedPassName(PlannedPass pass) {
       return "texture_light";
     case PlannedPass::Dilation:
       return "dilation";
+    case PlannedPass::Stretch:
+      return "stretch";
     case PlannedPass::Blur:
       return "blur";
     case PlannedPass::Final:
@@ -158,16 +171,13 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
                              (settings.toneMap ? "on" : "off") + "), a D32F depth texture and a size > 0");
 
   const Light* key = settings.shadows ? keyLight(lights) : nullptr;
-  const float maxScale =
-      std::max({settings.blurChannelScale.x, settings.blurChannelScale.y, settings.blurChannelScale.z, 0.0f});
-  const bool blurs = settings.blur && settings.blurRadiusTexels * maxScale > 0.0f;
+  // A valid profile scatters in every channel: blur on is subsurface on.
+  const bool blurs = settings.blur;
   const bool direct = !blurs && settings.directLightingWithoutBlur;
   const bool scatter = settings.forwardScatter > 0.0f;
   const std::string noShadowReason =
       !settings.shadows ? "shadows off (RenderSettings::shadows)" : "no light casts shadows";
-  const std::string noBlurReason = !settings.blur
-                                       ? "blur off (RenderSettings::blur)"
-                                       : "zero blur radius everywhere (radius x channel scale = 0)";
+  const std::string noBlurReason = "blur off (RenderSettings::blur)";
   const std::string reuseReason = "light texture reused: pose, transform, lights and settings unchanged" +
                                   std::string(scatter ? ", camera too (forward scatter is on)" : "");
 
@@ -211,10 +221,12 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
       p.lightWidth = std::max(c.maxLightWidth >> shift, 1u);
       p.lightHeight = std::max(c.maxLightHeight >> shift, 1u);
     }
-    // Blur radii are in texels: a smaller texture gets a proportionally smaller radius, so the blur covers
-    // the same part of the skin.
-    p.blurRadiusTexels =
-        settings.blurRadiusTexels * (c.maxLightWidth ? float(p.lightWidth) / c.maxLightWidth : 0.0f);
+    // The blur is sized in mm: a smaller texture has larger texels, which the kernel and band follow.
+    if (blurs) {
+      const bool resized = p.lightWidth != c.lightWidth || p.lightHeight != c.lightHeight;
+      DERMIS_ASSIGN_OR_RETURN(planned.blur, planBlur(c, settings, p.lightWidth, resized));
+      p.blurFinestMmPerTexel = planned.blur.finestMmPerTexel;
+    }
 
     LightTextureInputs& inputs = planned.inputs;
     inputs.poseVersion = c.poseVersion;
@@ -230,9 +242,10 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
     inputs.blur = blurs;
     if (blurs) {
       inputs.blurFragment = settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
+      inputs.blurKernel = settings.blurKernel;
       inputs.blurTaps = settings.blurTaps;
-      inputs.blurRadiusTexels = p.blurRadiusTexels;
-      inputs.blurChannelScale = settings.blurChannelScale;
+      inputs.gaussianTaps = settings.gaussianTaps;
+      inputs.profile = settings.profile;
     }
     inputs.forwardScatter = settings.forwardScatter;
     if (scatter) inputs.cameraPosition = camera.position;
@@ -302,16 +315,38 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
     }
     p.keepsDilated = !direct && settings.dilation;
     p.keepsBlurred = blurs;
-    p.blurFragment = settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
-    p.blurTaps = blurs ? settings.blurTaps : 0;
+    // Without blur the band is the dilation's 2 texels (filtering and mip margin).
+    if (p.keepsDilated) p.dilationBandTexels = blurs ? planned.blur.bandTexels : 2;
+    const bool separable = settings.blurKernel != BlurKernel::PoissonDisc;
+    p.blurKernel = settings.blurKernel;
+    p.blurFragment =
+        blurs && !separable && settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
+    p.blurTaps = !blurs ? 0 : separable ? settings.gaussianTaps : settings.blurTaps;
+    if (!blurs)
+      omit(PlannedPass::Stretch, noBlurReason);
+    else if (!lightsTexture)
+      omit(PlannedPass::Stretch, reuseReason);
+    else if (!planned.blur.stretchNeeded)
+      omit(PlannedPass::Stretch, "stretch map unchanged: pose, transform, size and band as when it was made");
+    else {
+      run(PlannedPass::Stretch, settings.dilation ? "stretch+dilate_resolve" : "stretch");
+      variants.insert("stretch.vert");
+      variants.insert("stretch.frag");
+      if (settings.dilation) variants.insert("dilate_resolve.comp");
+    }
     if (!blurs)
       omit(PlannedPass::Blur, noBlurReason);
     else if (!lightsTexture)
       omit(PlannedPass::Blur, reuseReason);
     else {
       run(PlannedPass::Blur, blurVariant(settings));
-      variants.insert(p.blurFragment ? "blur.frag" : "blur.comp");
-      if (p.blurFragment) variants.insert("fullscreen.vert");
+      if (separable) {
+        variants.insert("gaussian_blur.comp");
+        variants.insert(shaderVariant("gaussian_blur.comp", {"DERMIS_GAUSSIAN_LAST 1"}));
+      } else {
+        variants.insert(p.blurFragment ? "blur.frag" : "blur.comp");
+        if (p.blurFragment) variants.insert("fullscreen.vert");
+      }
     }
 
     // The final pass.
@@ -366,9 +401,16 @@ Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<c
           p.resources.push_back(
               {c.name + suffix, rhi::Format::Undefined, uint32_t(seedBytes), 1, seedBytes, true});
       }
-      if (p.keepsBlurred)
+      if (p.keepsBlurred) {
         p.resources.push_back(
             texture(c.name + ".blurred", TextureLightPass::kLightFormat, p.lightWidth, p.lightHeight));
+        for (const char* suffix : {".stretch_raw", ".stretch"})
+          p.resources.push_back(texture(c.name + suffix, StretchPass::kFormat, p.lightWidth, p.lightHeight));
+        if (separable)
+          for (const char* suffix : {".gaussian_horizontal", ".gaussian_step", ".gaussian_sum"})
+            p.resources.push_back(
+                texture(c.name + suffix, GaussianBlurPass::kScratchFormat, p.lightWidth, p.lightHeight));
+      }
     }
     frame.plan.characters.push_back(std::move(p));
     frame.characters.push_back(std::move(planned));

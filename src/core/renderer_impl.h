@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/character.h"
+#include "core/character_blur.h"
 #include "core/shader_cache.h"
 #include "core/shadow_fit.h"
 #include "dermis/frame_plan.h"
 #include "dermis/renderer.h"
-#include "passes/blur_pass.h"
 #include "passes/dilation_pass.h"
 #include "passes/final_pass.h"
 #include "passes/refine_pass.h"
@@ -38,6 +38,7 @@ struct PlannedCharacter {
   uint32_t id = 0;
   std::optional<BoundingSphere> bounds;  // world space, current pose; set when the shadow pass runs
   LightTextureInputs inputs;             // what the light texture holds once this frame is recorded
+  BlurFrame blur;                        // the blur's kernel, band and stretch map; set when it blurs
 };
 struct PlannedFrame {
   FramePlan plan;
@@ -53,8 +54,8 @@ struct Renderer::Impl {
   RefinePass refine;
   ShadowPass shadow;
   DilationPass dilation;
+  BlurStep blur;  // every blur kernel and the stretch map (core/character_blur.h)
   // Passes whose pipelines depend on settings, created the first time a frame asks for that configuration.
-  std::map<uint32_t, BlurPass> blurPasses;    // key: blurKey()
   std::map<uint32_t, FinalPass> finalPasses;  // key: finalKey()
   std::map<uint32_t, Character> characters;
   uint32_t nextId = 1;
@@ -71,7 +72,6 @@ struct Renderer::Impl {
 
   Result<Character*> find(CharacterId id);
   Result<const Character*> find(CharacterId id) const;
-  Result<const BlurPass*> blurPass(BlurPass::Variant variant, uint32_t taps);
   Result<const FinalPass*> finalPass(const FinalPass::Config& config);
 
   // The plan for a frame (frame_plan.cpp): validates the arguments, decides per character what runs.

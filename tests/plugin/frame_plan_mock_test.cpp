@@ -142,8 +142,12 @@ struct PlanOnMock : ::testing::Test {
 };
 
 using Passes = std::vector<std::string>;
+// A character re-lit; the first time (and whenever the pose, transform, size or band changed) the stretch
+// map is made too, after the dilation whose seeds it reuses.
 const Passes kFullFrame{"dermis.shadow", "dermis.texture_light", "dermis.dilation", "dermis.blur",
                         "dermis.final"};
+const Passes kFirstFrame{"dermis.shadow",  "dermis.texture_light", "dermis.dilation",
+                         "dermis.stretch", "dermis.blur",          "dermis.final"};
 
 bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
@@ -152,11 +156,11 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 TEST_F(PlanOnMock, FullFrameRecordsEveryPlannedPassAndAllocatesWhatThePlanLists) {
   add(headDesc("head"));
   const Recorded frame = record();
-  EXPECT_EQ(frame.passes, kFullFrame);
+  EXPECT_EQ(frame.passes, kFirstFrame);
   ASSERT_EQ(frame.plan.characters.size(), 1u);
   const CharacterPlan& p = frame.plan.characters[0];
   for (PlannedPass pass : {PlannedPass::Shadow, PlannedPass::TextureLight, PlannedPass::Dilation,
-                           PlannedPass::Blur, PlannedPass::Final})
+                           PlannedPass::Stretch, PlannedPass::Blur, PlannedPass::Final})
     EXPECT_TRUE(p.runs(pass)) << plannedPassName(pass);
   EXPECT_EQ(p.pass(PlannedPass::Skinning).omittedBecause, "static mesh");
   EXPECT_EQ(frame.plan.shadowMapSize, 1024u);
@@ -167,19 +171,46 @@ TEST_F(PlanOnMock, FullFrameRecordsEveryPlannedPassAndAllocatesWhatThePlanLists)
   EXPECT_EQ(frame.created.size(), p.resources.size());  // head.light came from addCharacter, + the shadow map
   uint64_t planned = frame.plan.resourceBytes();
   uint64_t live = 0;
-  for (const char* suffix : {".light", ".dilated", ".blurred", "dermis.shadow"})
+  for (const char* suffix : {".light", ".dilated", ".blurred", ".stretch_raw", ".stretch", "dermis.shadow"})
     for (const rhi::TextureDesc& desc : liveTextures(suffix))
       live += rhi::textureLevelBytes(desc.format, desc.width, desc.height);
   EXPECT_EQ(live + 2 * uint64_t(kLight) * kLight * 4, planned);
-  EXPECT_NE(describe(frame.plan).find("+ blur [blur.compute.16taps]"), std::string::npos)
+  EXPECT_NE(describe(frame.plan).find("+ blur [blur.poisson-disc.compute.16taps]"), std::string::npos)
       << describe(frame.plan);
+}
+
+TEST_F(PlanOnMock, SeparableKernelsPlanTheirScratchAndNameTheKernel) {
+  add(headDesc("head"));
+  ASSERT_EQ(record().passes, kFirstFrame);
+  settings.blurKernel = BlurKernel::SeparableSumOfGaussians;
+  const Recorded frame = record();
+  const CharacterPlan& p = frame.plan.characters[0];
+  EXPECT_EQ(p.pass(PlannedPass::Blur).variant, "blur.separable-sum-of-gaussians.7taps");
+  EXPECT_EQ(p.blurTaps, 7u);
+  EXPECT_GT(p.blurFinestMmPerTexel, 0.0);
+  EXPECT_GE(p.dilationBandTexels, 2u);
+  EXPECT_TRUE(contains(frame.plan.shaderVariants, "gaussian_blur.comp[DERMIS_GAUSSIAN_LAST 1]"))
+      << describe(frame.plan);
+  // The scratch is created as planned, and freed when the kernel goes back to the Poisson disc.
+  for (const char* suffix : {".gaussian_horizontal", ".gaussian_step", ".gaussian_sum"}) {
+    const std::string name = std::string("head") + suffix;
+    EXPECT_TRUE(contains(frame.created, name)) << name;
+    bool planned = false;
+    for (const PlannedResource& r : p.resources) planned = planned || r.name == name;
+    EXPECT_TRUE(planned) << name;
+  }
+  settings.blurKernel = BlurKernel::PoissonDisc;
+  const Recorded back = record();
+  EXPECT_EQ(back.destroyed.size(), 3u);
+  EXPECT_TRUE(liveTextures(".gaussian_sum").empty());
 }
 
 TEST_F(PlanOnMock, NoShadowCastingLightAllocatesNoShadowMapAndCompilesTheTestOut) {
   add(headDesc("head"));
   lights = shadowlessLights();
   const Recorded frame = record();
-  EXPECT_EQ(frame.passes, (Passes{"dermis.texture_light", "dermis.dilation", "dermis.blur", "dermis.final"}));
+  EXPECT_EQ(frame.passes, (Passes{"dermis.texture_light", "dermis.dilation", "dermis.stretch", "dermis.blur",
+                                  "dermis.final"}));
   EXPECT_FALSE(contains(frame.created, "dermis.shadow"));
   EXPECT_TRUE(liveTextures("dermis.shadow").empty());
   EXPECT_EQ(frame.plan.shadowMapSize, 0u);
@@ -195,7 +226,7 @@ TEST_F(PlanOnMock, NoShadowCastingLightAllocatesNoShadowMapAndCompilesTheTestOut
 
 TEST_F(PlanOnMock, TurningShadowsOffFreesTheShadowMap) {
   add(headDesc("head"));
-  ASSERT_EQ(record().passes, kFullFrame);
+  ASSERT_EQ(record().passes, kFirstFrame);
   settings.shadows = false;
   const Recorded frame = record();
   EXPECT_TRUE(contains(frame.destroyed, "dermis.shadow"));
@@ -206,14 +237,10 @@ TEST_F(PlanOnMock, TurningShadowsOffFreesTheShadowMap) {
 
 TEST_F(PlanOnMock, SubsurfaceOffLightsInTheFinalPassWithNoLightTextureDilationOrBlur) {
   const CharacterId id = add(headDesc("head"));
-  ASSERT_EQ(record().passes, kFullFrame);
-  for (int variant = 0; variant < 2; ++variant) {
-    SCOPED_TRACE(variant ? "zero blur radius" : "blur off");
+  ASSERT_EQ(record().passes, kFirstFrame);
+  {
     settings = RenderSettings{};
-    if (variant)
-      settings.blurRadiusTexels = 0.0f;
-    else
-      settings.blur = false;
+    settings.blur = false;
     const Recorded frame = record();
     // The shadow map stays: the final pass tests against it.
     EXPECT_EQ(frame.passes, (Passes{"dermis.shadow", "dermis.final"}));
@@ -231,10 +258,10 @@ TEST_F(PlanOnMock, SubsurfaceOffLightsInTheFinalPassWithNoLightTextureDilationOr
     EXPECT_FALSE(renderer->lightTexture(id).ok());
     EXPECT_FALSE(renderer->debugTexture(id, DebugView::LightTexture).ok());
   }
-  // Subsurface back on: the textures come back at their size.
+  // Subsurface back on: the textures come back at their size, the stretch map with them.
   settings = RenderSettings{};
   const Recorded frame = record();
-  EXPECT_EQ(frame.passes, kFullFrame);
+  EXPECT_EQ(frame.passes, kFirstFrame);
   EXPECT_EQ(liveTextures("head.light").size(), 1u);
   EXPECT_TRUE(renderer->lightTexture(id).ok());
 }
@@ -293,7 +320,7 @@ TEST_F(PlanOnMock, ShaderVariantsAreBuiltOnFirstUseAndCached) {
 
 TEST_F(PlanOnMock, StaticSceneRecordsOnlyTheFinalPassOnItsSecondFrame) {
   const CharacterId id = add(headDesc("head"));
-  ASSERT_EQ(record().passes, kFullFrame);
+  ASSERT_EQ(record().passes, kFirstFrame);
   const Recorded second = record();
   EXPECT_EQ(second.passes, (Passes{"dermis.final"}));
   EXPECT_EQ(second.draws, 1u);
@@ -315,15 +342,19 @@ TEST_F(PlanOnMock, StaticSceneRecordsOnlyTheFinalPassOnItsSecondFrame) {
 TEST_F(PlanOnMock, AFailedFrameLeavesNothingMarkedReusable) {
   add(headDesc("a"));
   add(headDesc("b"));
-  ASSERT_EQ(record().passes.size(), 2 * kFullFrame.size());
-  // A blur tap count no variant supports fails at a's blur, after its light texture was recorded over; the
-  // host drops that list.
+  ASSERT_EQ(record().passes.size(), 2 * kFirstFrame.size());
+  // A separable kernel needs scratch per character: with no memory for it, the frame fails at a's, after
+  // a's cached lighting was given up; the host drops that list.
   RenderSettings bad = settings;
-  bad.blurTaps = 7;
-  bad.forwardScatter = 0.1f;  // so both characters must re-light
+  bad.blurKernel = BlurKernel::SeparableGaussian;  // so both characters must re-light
+  const uint64_t scratch = rhi::textureLevelBytes(rhi::Format::RGBA32F, kLight, kLight);
+  FaultInjection faults;
+  faults.memoryBudget = device->liveBytes() + scratch / 2;
+  device->setFaultInjection(faults);
   auto list = device->createCommandList();
   ASSERT_TRUE(list.ok());
   EXPECT_FALSE(renderer->recordFrame(*list.value(), camera, lights, bad, target()).ok());
+  device->setFaultInjection({});
   // a is lit again; b, which the failed frame never reached, still reuses its texture.
   Passes expected = kFullFrame;
   expected.push_back("dermis.final");
@@ -332,7 +363,7 @@ TEST_F(PlanOnMock, AFailedFrameLeavesNothingMarkedReusable) {
 
 TEST_F(PlanOnMock, CameraMoveInvalidatesTheLightTextureOnlyWithForwardScatter) {
   add(headDesc("head"));
-  ASSERT_EQ(record().passes, kFullFrame);
+  ASSERT_EQ(record().passes, kFirstFrame);
   camera.position.x += 0.1f;
   EXPECT_EQ(record().passes, (Passes{"dermis.final"}));
   settings.forwardScatter = 0.5f;
@@ -358,12 +389,13 @@ TEST_F(PlanOnMock, SkinnedCharacterSkinsOnlyWhenPosedAndRefinesOnlyAboveLevelZer
   frame = record();
   EXPECT_EQ(frame.passes, (Passes{"dermis.final", "dermis.final"}));
   EXPECT_EQ(frame.dispatches, 0u);
-  // A new pose on one re-skins and re-lights that one only.
+  // A new pose on one re-skins and re-lights that one only (and remakes its stretch map).
   const glm::mat4 moved = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.01f, 0.0f));
   ASSERT_TRUE(renderer->setJointMatrices(level1, std::span(&moved, 1)).ok());
   frame = record();
   EXPECT_EQ(frame.passes, (Passes{"dermis.final", "dermis.skinning", "dermis.refine", "dermis.shadow",
-                                  "dermis.texture_light", "dermis.dilation", "dermis.blur", "dermis.final"}));
+                                  "dermis.texture_light", "dermis.dilation", "dermis.stretch", "dermis.blur",
+                                  "dermis.final"}));
   EXPECT_LT(frame.dispatches, chain);
   (void)level0;
 }
@@ -375,7 +407,7 @@ TEST_F(PlanOnMock, CharactersShareOneShadowMapRenderedAndReadInTurn) {
   }
   const Recorded frame = record();
   Passes expected;
-  for (int i = 0; i < 3; ++i) expected.insert(expected.end(), kFullFrame.begin(), kFullFrame.end());
+  for (int i = 0; i < 3; ++i) expected.insert(expected.end(), kFirstFrame.begin(), kFirstFrame.end());
   EXPECT_EQ(frame.passes, expected);
   EXPECT_EQ(liveTextures("dermis.shadow").size(), 1u);
   EXPECT_EQ(std::count(frame.created.begin(), frame.created.end(), "dermis.shadow"), 1);
@@ -399,6 +431,7 @@ TEST_F(PlanOnMock, LightTextureSizeFollowsScreenCoverageWithinTheHostsBounds) {
   // Close (the camera inside the bounding sphere): the largest size.
   Recorded frame = extentAt(0.05f);
   EXPECT_EQ(frame.plan.characters[0].lightWidth, 1024u);
+  const double finestAtLargest = frame.plan.characters[0].blurFinestMmPerTexel;
   // Far: a few pixels; the host's minimum.
   frame = extentAt(40.0f);
   EXPECT_EQ(frame.plan.characters[0].lightWidth, 32u);
@@ -414,8 +447,9 @@ TEST_F(PlanOnMock, LightTextureSizeFollowsScreenCoverageWithinTheHostsBounds) {
   EXPECT_LT(float(size) / 2.0f, wanted);
   EXPECT_LT(size, 1024u);
   EXPECT_GT(size, 64u);
-  // The blur radius scales with the texture.
-  EXPECT_FLOAT_EQ(p.blurRadiusTexels, settings.blurRadiusTexels * float(size) / 1024.0f);
+  // The blur is sized in mm: the texels it is sized by grow as the texture shrinks.
+  EXPECT_NEAR(p.blurFinestMmPerTexel, finestAtLargest * 1024.0 / size,
+              1e-9 * finestAtLargest * 1024.0 / size);
   // The projected diameter goes as 1 / distance. Backing off until the wanted size is 10% below the next
   // smaller one keeps the size (nothing reallocated); 30% below, it shrinks.
   frame = extentAt(distance * wanted / (0.9f * float(size) / 2.0f));

@@ -48,6 +48,7 @@ struct ReferenceGl : ::testing::Test {
     c.cage = makeDefaultHeadCage();
     c.subdivision.level = 1;
     c.lightTextureWidth = c.lightTextureHeight = size;
+    c.millimetresPerUnit = float(kMmPerUnit);
     return c;  // white material, no blur-size map: the kernel alone against the profile
   }
 
@@ -67,8 +68,7 @@ struct ReferenceGl : ::testing::Test {
     RenderSettings settings;
     settings.shadows = false;
     settings.specular = false;
-    compare::applyPoissonDiscForProfile(settings, DiffusionProfile::sixGaussianSkin(),
-                                        compare::millimetresPerTexel(ref), taps);
+    compare::applyKernel(settings, DiffusionProfile::sixGaussianSkin(), BlurKernel::PoissonDisc, taps);
     Camera camera;
     camera.position = {0.0f, 0.0f, 0.6f};
     auto m = compare::measureFrame(device, **renderer, *id, camera, lights, settings, target, ref, 1);
@@ -89,11 +89,11 @@ TEST_F(ReferenceGl, ErrorFallsWithTapsAndResolution) {
   for (int c = 0; c < 3; ++c) {
     SCOPED_TRACE(c);
     // Red and green (discs of several texels) improve with taps and resolution; blue's disc is below a texel
-    // here, so its error (0.10 % measured) may only stay put.
+    // here, so its error (0.09 % measured) may only stay put.
     const double slack = c == 2 ? 1.02 : 1.0;
     EXPECT_LT(moreTaps.interior[c], coarse.interior[c] * slack);
     EXPECT_LT(fine.interior[c], moreTaps.interior[c] * slack);
-    // The fine setting's stated tolerance: 1 % relative RMSE in chart interiors (0.41 % measured in red).
+    // The fine setting's stated tolerance: 1 % relative RMSE in chart interiors (0.22 % measured in red).
     EXPECT_LT(fine.interior[c], 0.01);
     // The blur neither creates nor absorbs light (to 2 %), and the reference loses little beyond the cut-off.
     EXPECT_NEAR(fine.energyRatio[c], 1.0, 0.02);

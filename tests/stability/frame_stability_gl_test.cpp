@@ -33,7 +33,6 @@ FrameCase planeFrame(uint32_t lightSize = 64) {
   frame.character.lightTextureWidth = frame.character.lightTextureHeight = lightSize;
   frame.camera = lookAtCamera({0.0f, 0.0f, 0.4f}, {0.0f, 0.0f, 0.0f});
   frame.lights = {directionalAt(30.0, 1.0f, true)};
-  frame.settings.blurRadiusTexels = 3.0f;
   frame.settings.shadowMapSize = 256;
   frame.imageSize = 64;
   return frame;

@@ -38,7 +38,6 @@ FrameCase planeFrame(std::vector<Light> lights) {
   frame.lights = std::move(lights);
   frame.settings.specular = false;
   frame.settings.normalMap = false;
-  frame.settings.blurRadiusTexels = 3.0f;
   frame.imageSize = kImageSize;
   return frame;
 }

@@ -1,9 +1,10 @@
-// The diffusion-profile cases of the stability suite, shared with the GPU kernel cases to come.
+// The diffusion-profile cases of the stability suite, shared with the GPU kernel cases.
 //
-// Hook for the GPU blur kernels driven by a profile (issue 6, "kernels"): a kernel test iterates
-// stabilityProfiles() x kStabilityTexelSizesMm, builds its kernel for each, and holds it to the same bounds
-// the profile math is held to here (finite taps everywhere, kernel energy within kKernelEnergyTolerance of
-// the profile's energyWithin over the kernel's support). Nothing here runs a GPU kernel yet.
+// The profile math (profile_stability_test.cpp) iterates stabilityProfiles() x kStabilityTexelSizesMm and
+// holds each kernel to finite taps everywhere and energy within kKernelEnergyTolerance of the profile's
+// energyWithin over its support. The GPU kernels (blur_stability_gl_test.cpp) run the stiff case, the
+// six-Gaussian skin fit, through every kStabilityKernels entry in a whole frame, from sub-texel to wider than
+// the character: every stage finite, and energy on the charts within the bounds the kernels measured there.
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "dermis/diffusion_profile.h"
+#include "dermis/frame.h"
 
 namespace dermis::stability {
 
@@ -35,6 +37,17 @@ inline constexpr std::array<double, 9> kStabilityRadiiMm = {0.0, 1e-12, 1e-6, 1e
 // Light-texture texel sizes a kernel must handle, mm: far below the narrowest Gaussian's sigma (0.08 mm) to
 // wider than the widest (2.7 mm), i.e. a kernel of hundreds of texels down to one narrower than a texel.
 inline constexpr std::array<double, 5> kStabilityTexelSizesMm = {1e-3, 0.01, 0.1, 1.0, 10.0};
+
+// Every GPU blur kernel, with the implementation it runs as (the Poisson disc also as a fragment pass).
+struct KernelCase {
+  BlurKernel kernel;
+  RenderSettings::BlurImplementation implementation;
+};
+inline constexpr std::array<KernelCase, kBlurKernelCount + 1> kStabilityKernels = {
+    KernelCase{BlurKernel::PoissonDisc, RenderSettings::BlurImplementation::Compute},
+    KernelCase{BlurKernel::PoissonDisc, RenderSettings::BlurImplementation::Fragment},
+    KernelCase{BlurKernel::SeparableSumOfGaussians, RenderSettings::BlurImplementation::Compute},
+    KernelCase{BlurKernel::SeparableGaussian, RenderSettings::BlurImplementation::Compute}};
 
 // Relative energy error a discretised kernel may have against energyWithin over its support.
 inline constexpr double kKernelEnergyTolerance = 1e-3;
