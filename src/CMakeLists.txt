@@ -45,6 +45,7 @@ dermis_set_warnings(dermis)
 target_sources(dermis PRIVATE core/skeleton/animation.cpp core/skeleton/pose.cpp core/skeleton/skinning.cpp)
 
 add_subdirectory(subdiv)
+add_subdirectory(reference)
 if(DERMIS_WITH_IMPORT)
   add_subdirectory(image)
   add_subdirectory(import)

@@ -18,6 +18,7 @@
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
 #include "plan_scenarios.h"
+#include "sweep.h"
 
 namespace {
 
@@ -67,7 +68,7 @@ Result<Options> parse(int argc, char** argv) {
           ErrorCode::InvalidArgument, MessageId::RendererSettings,
           "unknown option '" + arg +
               "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N] [--image N] "
-              "[--plan])");
+              "[--plan] | sweep --help)");
     }
   }
   return o;
@@ -186,6 +187,7 @@ Status run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "sweep") return dermis::bench::runSweep(argc - 2, argv + 2);
   auto options = parse(argc, argv);
   if (!options.ok()) {
     std::fprintf(stderr, "dermis-bench: %s\n", options.error().describe().c_str());

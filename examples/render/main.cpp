@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "compare_reference.h"
 #include "dermis/image.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
@@ -46,6 +47,7 @@ Status run(const render::Options& options) {
   rhi::Device& device = backend.device();
   std::fprintf(stderr, "dermis-render: %s, %s\n", device.info().name.c_str(), device.info().version.c_str());
   DERMIS_ASSIGN_OR_RETURN(render::Scene scene, render::loadScene(options));
+  scene.character.millimetresPerUnit = float(options.millimetresPerUnit);
   if (options.stats) return render::printStats(device, scene, options.level);
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
   DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(scene.character));
@@ -104,6 +106,9 @@ Status run(const render::Options& options) {
   out.pixels = std::move(pixels.values);
   if (!device.info().originTopLeft) image::flipVertically(out);
   DERMIS_TRY(image::writeImage(options.out, out));
+  if (options.compareReference)
+    DERMIS_TRY(
+        render::printReferenceComparison(device, *renderer, id, scene, camera, settings, target, options));
   return okStatus();
 }
 

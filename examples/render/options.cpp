@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace dermis::render {
 using cli::optionError;
@@ -16,6 +17,7 @@ const char* usage() {
          "                     [--flip-uv] [--material FILE.json] [--light-texture N] [--stats]\n"
          "                     [--kernel NAME] [--taps N] [--profile skin|burley]\n"
          "                     [--explain] [--no-shadows] [--no-blur] [--backend gl|vulkan]\n"
+         "                     [--mm-per-unit X] [--compare-reference [--reference-spacing MM]]\n"
          "  Renders a scene headless and writes the final image.\n"
          "  --backend API      gl (OpenGL 4.5 through EGL, the default) or vulkan (Vulkan 1.3)\n"
          "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
@@ -38,7 +40,14 @@ const char* usage() {
          "  --explain          print the frame plan: passes (and why each left-out one is), resources with\n"
          "                     sizes and memory, shader variants\n"
          "  --no-shadows       no shadow map (RenderSettings::shadows off)\n"
-         "  --no-blur          no subsurface blur: the final pass lights directly, no light texture\n";
+         "  --no-blur          no subsurface blur: the final pass lights directly, no light texture\n"
+         "  --compare-reference  after rendering, print the light texture's and the image's error against "
+         "the\n"
+         "                     CPU reference (six-Gaussian skin profile, docs/accuracy.md) and the GPU time "
+         "per pass\n"
+         "  --mm-per-unit X    millimetres of skin per scene unit, for the blur's stretch map and the\n"
+         "                     reference; default 1000 (metres; the Lee Perry-Smith head is 45)\n"
+         "  --reference-spacing MM  surface sample spacing of the reference; default 1\n";
 }
 
 Result<BlurKernel> parseKernel(const std::string& name) {
@@ -75,6 +84,15 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       options.vulkan = backend == "vulkan";
     } else if (arg == "--stats") {
       options.stats = true;
+    } else if (arg == "--compare-reference") {
+      options.compareReference = true;
+    } else if (arg == "--mm-per-unit" || arg == "--reference-spacing") {
+      DERMIS_ASSIGN_OR_RETURN(std::string text, value());
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end || !(v > 0.0) || !std::isfinite(v))
+        return optionError(arg + " '" + text + "' is not a positive number");
+      (arg == "--mm-per-unit" ? options.millimetresPerUnit : options.referenceSpacingMm) = v;
     } else if (arg == "--explain") {
       options.explain = true;
     } else if (arg == "--no-shadows") {

@@ -22,9 +22,12 @@ struct Options {
   std::string material;  // a Dermis material sidecar (JSON); empty: "<scene stem>.dermis.json" if present
   uint32_t lightTexture = 1024;  // light-texture texels per side
   BlurKernel kernel = BlurKernel::PoissonDisc;
-  bool burley = false;   // Burley's profile (burleySkin) instead of the six-Gaussian skin fit
-  uint32_t taps = 0;     // the kernel's taps (Poisson disc, or per 1D pass); 0: the settings' default
-  bool stats = false;    // print mesh sizes per level and skin + refine timings instead of rendering
+  bool burley = false;  // Burley's profile (burleySkin) instead of the six-Gaussian skin fit
+  uint32_t taps = 0;    // the kernel's taps (Poisson disc, or per 1D pass); 0: the settings' default
+  bool stats = false;   // print mesh sizes per level and skin + refine timings instead of rendering
+  bool compareReference = false;  // print the error against the CPU reference and the GPU time per pass
+  double millimetresPerUnit = 1000.0;
+  double referenceSpacingMm = 1.0;
   bool explain = false;  // print the frame plan (passes, resources, shader variants) before rendering
   bool shadows = true;   // RenderSettings::shadows
   bool blur = true;      // RenderSettings::blur (off: direct lighting in the final pass)

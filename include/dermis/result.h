@@ -65,6 +65,9 @@ using rhi::Status;
   X(GlHostTarget, 3521, "gl_host.target")                         \
   /* light transport (profiles, reference, kernels): 3600-3649 */ \
   X(ProfileInvalid, 3600, "profile.invalid")                      \
+  X(ReferenceSettings, 3601, "reference.settings")                \
+  X(ReferenceCache, 3602, "reference.cache")                      \
+  X(ReferenceMismatch, 3603, "reference.mismatch")                \
   /* blur kernels and stretch map: 3625-3649 */                   \
   X(KernelSettings, 3625, "kernel.settings")                      \
   X(KernelMillimetresPerUnit, 3626, "kernel.mm_per_unit")         \

@@ -11,7 +11,6 @@
 #include "blur_reference.h"
 #include "checked_gl_device.h"
 #include "dermis/default_scene.h"
-#include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
