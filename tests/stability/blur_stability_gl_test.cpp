@@ -5,7 +5,7 @@
 // separable ones), checking every stage's output against its input:
 //   - every texel of every stage finite;
 //   - dilation keeps every chart texel bit for bit;
-//   - a sub-texel kernel leaves the light as dilation gave it, up to the half-float store;
+//   - a sub-texel separable kernel leaves the light as dilation gave it, up to the half-float store;
 //   - the blur is a weighted mean of covered texels with weights renormalised per texel (blur.glsl), so every
 //     blurred texel lies within [min, max] of the covered input, per channel, up to the half-float store (one
 //     step, 2^-10 relative, llvmpipe's imageStore truncates);
@@ -133,9 +133,9 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
             for (int k = 0; k < 4; ++k) dilationChanged += d[k] != l[k];
             for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
           }
-          // Only the separable kernels copy a texel whose Gaussian is sub-texel; the Poisson disc has no such rule
-          // (its taps land within a hair of the centre and bilinear filtering still moves dark texels) and is held
-          // to the bounds below.
+          // Only the separable kernels copy a texel whose Gaussian is sub-texel; the Poisson disc has no such
+          // rule (on llvmpipe 215 chart values of the default head moved by more than 2^-10, cause not yet
+          // traced) and is held to the bounds below.
           if (c.subTexel && run.kernel != BlurKernel::PoissonDisc && d[3] > 0.0f) {
             for (int k = 0; k < 3; ++k) subTexelChanged += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
           }
