@@ -14,9 +14,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "dermis/default_scene.h"
-#include "dermis/integrations/egl_context.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#include "headless_device.h"
 #include "plan_scenarios.h"
 #include "sweep.h"
 
@@ -31,6 +31,7 @@ struct Options {
   std::vector<uint32_t> gaussianTaps{3, 7, 11};
   uint32_t image = 1024;
   bool plan = false;  // the frame-plan scenarios (plan_scenarios.cpp) instead of the per-pass sweep
+  cli::Backend backend = cli::Backend::Gl;
 };
 
 Result<Options> parse(int argc, char** argv) {
@@ -50,6 +51,10 @@ Result<Options> parse(int argc, char** argv) {
     uint32_t value = 0;
     if (arg == "--plan") {
       o.plan = true;
+    } else if (arg == "--backend") {
+      if (i + 1 >= argc)
+        return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, "--backend needs a value");
+      DERMIS_ASSIGN_OR_RETURN(o.backend, cli::parseBackend(argv[++i]));
     } else if (arg == "--frames") {
       DERMIS_TRY(number(o.frames));
     } else if (arg == "--size") {
@@ -68,7 +73,7 @@ Result<Options> parse(int argc, char** argv) {
           ErrorCode::InvalidArgument, MessageId::RendererSettings,
           "unknown option '" + arg +
               "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N] [--image N] "
-              "[--plan] | sweep --help)");
+              "[--plan] [--backend gl|vulkan] | sweep --help)");
     }
   }
   return o;
@@ -106,8 +111,8 @@ Result<std::map<std::string, double>> measure(rhi::Device& device, Renderer& ren
 }
 
 Status run(const Options& options) {
-  DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, egl::createHeadlessGlDevice());
-  rhi::Device& device = *gl.device;
+  DERMIS_ASSIGN_OR_RETURN(cli::HeadlessDevice headless, cli::createHeadlessDevice(options.backend));
+  rhi::Device& device = headless.device();
   std::printf("device: %s | %s\n", device.info().name.c_str(), device.info().version.c_str());
   const std::vector<Light> lights = makeDefaultLights();
   const Material material = makeDefaultHeadMaterial();

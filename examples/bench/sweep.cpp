@@ -17,10 +17,10 @@
 #ifdef DERMIS_BENCH_IMPORT
 #include "dermis/import/gltf.h"
 #endif
-#include "dermis/integrations/egl_context.h"
 #include "dermis/rhi/owned.h"
 #include "dermis/skeleton.h"
 #include "final_image_compare.h"
+#include "headless_device.h"
 #include "reference_compare.h"
 #include "scene_cache.h"
 
@@ -55,13 +55,14 @@ struct Options {
   fs::path cacheDir;
   fs::path csv = "dermis-sweep.csv";
   bool help = false;
+  cli::Backend backend = cli::Backend::Gl;
 };
 
 const char* kUsage =
     "usage: dermis-bench sweep [--scene default|lps|FILE.glb]... [--mm-per-unit X] [--flip-uv]\n"
     "                          [--levels L,..] [--sizes N,..] [--taps N,..] [--kernels NAME,..]\n"
     "                          [--profile six-gaussian|burley] [--spacing MM] [--no-shadows] [--frames N]\n"
-    "                          [--image N] [--reference-cache DIR] [--csv FILE]\n"
+    "                          [--image N] [--reference-cache DIR] [--csv FILE] [--backend gl|vulkan]\n"
     "  default scenes: the embedded head and, when found, ../shared/assets/lee-perry-smith-head (lps)\n"
     "  kernels: poisson-disc (taps 8,16,32,64), separable-sum-of-gaussians and separable-gaussian (taps\n"
     "  3,7,15 per 1D pass); --taps keeps only the listed counts; every kernel follows --profile, as the\n"
@@ -139,6 +140,9 @@ Result<Options> parse(int argc, char** argv) {
         return cli::optionError("--spacing '" + v + "' is not a positive number of mm");
     } else if (arg == "--no-shadows") {
       o.shadows = false;
+    } else if (arg == "--backend") {
+      DERMIS_ASSIGN_OR_RETURN(std::string v, value());
+      DERMIS_ASSIGN_OR_RETURN(o.backend, cli::parseBackend(v));
     } else if (arg == "--frames" || arg == "--image") {
       DERMIS_ASSIGN_OR_RETURN(std::string v, value());
       uint32_t n = 0;
@@ -300,8 +304,8 @@ double passMs(const compare::FrameMeasurement& m, const char* pass) {
 
 Status sweep(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
-  DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, egl::createHeadlessGlDevice());
-  rhi::Device& device = *gl.device;
+  DERMIS_ASSIGN_OR_RETURN(cli::HeadlessDevice headless, cli::createHeadlessDevice(o.backend));
+  rhi::Device& device = headless.device();
   std::printf("device: %s | %s\n", device.info().name.c_str(), device.info().version.c_str());
   const DiffusionProfile profile =
       o.burley ? DiffusionProfile::burleySkin() : DiffusionProfile::sixGaussianSkin();

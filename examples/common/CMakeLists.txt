@@ -11,3 +11,13 @@ target_include_directories(dermis_example_reference PUBLIC "${CMAKE_CURRENT_SOUR
   PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dermis_example_reference PUBLIC dermis::dermis dermis::reference PRIVATE dermis::shaders)
 dermis_set_warnings(dermis_example_reference)
+
+# The device of a headless host's --backend (dermis-render, dermis-bench): EGL + GL, or Vulkan.
+add_library(dermis_example_device STATIC headless_device.cpp)
+target_include_directories(dermis_example_device PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis_example_device PUBLIC dermis::dermis dermis::egl PRIVATE dermis_example_cli)
+if(DERMIS_WITH_VULKAN)
+  target_link_libraries(dermis_example_device PRIVATE dermis::rhi_vulkan)
+  target_compile_definitions(dermis_example_device PRIVATE DERMIS_HAS_VULKAN)
+endif()
+dermis_set_warnings(dermis_example_device)

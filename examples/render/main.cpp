@@ -5,13 +5,10 @@
 
 #include "compare_reference.h"
 #include "dermis/image.h"
-#include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
-#ifdef DERMIS_HAS_VULKAN
-#include "dermis/rhi/vulkan/vulkan_device.h"
-#endif
+#include "headless_device.h"
 #include "options.h"
 #include "scene.h"
 #include "stats.h"
@@ -20,31 +17,9 @@ namespace {
 
 using namespace dermis;
 
-// The device of --backend: a headless GL context and device, or a Vulkan device of its own.
-struct Backend {
-  egl::HeadlessGl gl;
-  std::unique_ptr<rhi::Device> vulkan;
-  rhi::Device& device() { return vulkan ? *vulkan : *gl.device; }
-};
-
-Result<Backend> createBackend(bool vulkan) {
-  Backend backend;
-  if (!vulkan) {
-    DERMIS_ASSIGN_OR_RETURN(backend.gl, egl::createHeadlessGlDevice());
-    return backend;
-  }
-#ifdef DERMIS_HAS_VULKAN
-  DERMIS_ASSIGN_OR_RETURN(backend.vulkan, rhi::vulkan::createDevice({}));
-  return backend;
-#else
-  return rhi::makeError(rhi::ErrorCode::Unsupported, rhi::MessageId::DeviceNoVulkanDevice,
-                        "this build has no Vulkan backend (configure with -DDERMIS_WITH_VULKAN=ON)");
-#endif
-}
-
 Status run(const render::Options& options) {
-  DERMIS_ASSIGN_OR_RETURN(Backend backend, createBackend(options.vulkan));
-  rhi::Device& device = backend.device();
+  DERMIS_ASSIGN_OR_RETURN(cli::HeadlessDevice headless, cli::createHeadlessDevice(options.backend));
+  rhi::Device& device = headless.device();
   std::fprintf(stderr, "dermis-render: %s, %s\n", device.info().name.c_str(), device.info().version.c_str());
   DERMIS_ASSIGN_OR_RETURN(render::Scene scene, render::loadScene(options));
   scene.character.millimetresPerUnit = float(options.millimetresPerUnit);

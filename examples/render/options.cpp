@@ -79,9 +79,7 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(options.material, value());
     } else if (arg == "--backend") {
       DERMIS_ASSIGN_OR_RETURN(std::string backend, value());
-      if (backend != "gl" && backend != "vulkan")
-        return optionError("--backend '" + backend + "' is neither gl nor vulkan");
-      options.vulkan = backend == "vulkan";
+      DERMIS_ASSIGN_OR_RETURN(options.backend, cli::parseBackend(backend));
     } else if (arg == "--stats") {
       options.stats = true;
     } else if (arg == "--compare-reference") {

@@ -8,6 +8,7 @@
 
 #include "dermis/frame.h"
 #include "dermis/result.h"
+#include "headless_device.h"
 
 namespace dermis::render {
 
@@ -31,7 +32,7 @@ struct Options {
   bool explain = false;  // print the frame plan (passes, resources, shader variants) before rendering
   bool shadows = true;   // RenderSettings::shadows
   bool blur = true;      // RenderSettings::blur (off: direct lighting in the final pass)
-  bool vulkan = false;   // --backend vulkan: Vulkan (own instance and device) instead of OpenGL/EGL
+  cli::Backend backend = cli::Backend::Gl;  // --backend: OpenGL through EGL, or Vulkan with its own instance
   bool help = false;
 };
 
