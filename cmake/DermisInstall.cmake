@@ -1,5 +1,5 @@
 # cmake --install: headers, static libraries, the GLSL tree and an exported CMake package, so that integrators
-# use find_package(dermis CONFIG) and link dermis::dermis, dermis::rhi_gl, dermis::gl_host, ... exactly as
+# use find_package(dermis CONFIG) and link dermis::dermis, dermis::rhi_gl, dermis::gl_host, dermis::vulkan_host, ... as
 # the build tree's aliases name them. tests/consumer builds against the result (scripts/test-consumer.sh).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -10,7 +10,7 @@ set(DERMIS_INSTALL_SHADERDIR "${CMAKE_INSTALL_DATADIR}/dermis/shaders")
 # Every library, private ones included: the libraries are static, so a consumer links the whole chain.
 set(dermis_installed_targets
     dermis_glad dermis_rhi dermis_rhi_gl dermis_rhi_mock dermis_shaders dermis dermis_egl dermis_gl_host)
-foreach(optional dermis_image dermis_import dermis_glfw)
+foreach(optional dermis_image dermis_import dermis_glfw dermis_rhi_vulkan dermis_vulkan_host)
   if(TARGET ${optional})
     list(APPEND dermis_installed_targets ${optional})
   endif()
@@ -32,6 +32,9 @@ set(dermis_header_dirs
 if(TARGET dermis_glfw)
   list(APPEND dermis_header_dirs integrations/glfw/include/dermis)
 endif()
+if(TARGET dermis_rhi_vulkan)
+  list(APPEND dermis_header_dirs rhi/vulkan/include/dermis integrations/vulkan/include/dermis)
+endif()
 foreach(dir ${dermis_header_dirs})
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
           FILES_MATCHING PATTERN "*.h")
@@ -45,7 +48,7 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/shaders/" DESTINATION "${DERMIS_INSTALL
 
 install(EXPORT dermisTargets NAMESPACE dermis:: DESTINATION "${DERMIS_INSTALL_CMAKEDIR}")
 set(DERMIS_CONFIG_OPTIONAL_TARGETS "")
-foreach(optional image import glfw)
+foreach(optional image import glfw rhi_vulkan vulkan_host)
   if(TARGET dermis_${optional})
     string(APPEND DERMIS_CONFIG_OPTIONAL_TARGETS ", dermis::${optional}")
   endif()

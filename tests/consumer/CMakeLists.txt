@@ -21,3 +21,8 @@ endif()
 add_executable(dermis_consumer main.cpp)
 target_link_libraries(dermis_consumer PRIVATE dermis::dermis dermis::egl dermis::gl_host)
 target_compile_definitions(dermis_consumer PRIVATE DERMIS_CONSUMER_SHADER_DIR="${shader_dir}")
+# A package built with the Vulkan backend: render through it too.
+if(TARGET dermis::rhi_vulkan)
+  target_link_libraries(dermis_consumer PRIVATE dermis::rhi_vulkan)
+  target_compile_definitions(dermis_consumer PRIVATE DERMIS_CONSUMER_VULKAN)
+endif()

@@ -1,5 +1,6 @@
-// Renders Dermis's default head into a small frame on a headless GL device and checks that the skin is in the
-// middle and the clear colour in a corner; also that the host-includable GLSL tree is where the package says.
+// Renders Dermis's default head into a small frame on a headless GL device (and on a Vulkan device where the
+// package has the Vulkan backend) and checks that the skin is in the middle and the clear colour in a corner;
+// also that the host-includable GLSL tree is where the package says.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,9 @@
 #include "dermis/readback.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#ifdef DERMIS_CONSUMER_VULKAN
+#include "dermis/rhi/vulkan/vulkan_device.h"
+#endif
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -17,9 +21,7 @@ namespace {
 using namespace dermis;
 constexpr uint32_t kSize = 96;
 
-Result<TexturePixels> render() {
-  DERMIS_ASSIGN_OR_RETURN(egl::HeadlessGl gl, egl::createHeadlessGlDevice());
-  rhi::Device& device = *gl.device;
+Result<TexturePixels> render(rhi::Device& device) {
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(device));
   CharacterDesc head;
   head.cage = makeDefaultHeadCage();
@@ -56,20 +58,19 @@ Result<TexturePixels> render() {
   return readTexture(device, color.get(), kSize, kSize, rhi::Format::RGBA16F, rhi::ResourceState::ShaderRead);
 }
 
-}  // namespace
-
-int main() {
-  const Result<TexturePixels> pixels = render();
+// 0 when the frame `device` rendered has skin in the middle and the clear colour in a corner.
+int check(const char* backend, rhi::Device& device) {
+  const Result<TexturePixels> pixels = render(device);
   if (!pixels.ok()) {
-    std::fprintf(stderr, "dermis_consumer: error: %s\n", pixels.error().describe().c_str());
+    std::fprintf(stderr, "dermis_consumer: error (%s): %s\n", backend, pixels.error().describe().c_str());
     return 1;
   }
   auto at = [&](uint32_t x, uint32_t y, uint32_t c) {
     return pixels->values[(size_t(y) * kSize + x) * 4 + c];
   };
   const uint32_t mid = kSize / 2;
-  std::printf("dermis_consumer: centre (%.3f, %.3f, %.3f), corner (%.3f, %.3f, %.3f)\n", at(mid, mid, 0),
-              at(mid, mid, 1), at(mid, mid, 2), at(0, 0, 0), at(0, 0, 1), at(0, 0, 2));
+  std::printf("dermis_consumer: %s: centre (%.3f, %.3f, %.3f), corner (%.3f, %.3f, %.3f)\n", backend,
+              at(mid, mid, 0), at(mid, mid, 1), at(mid, mid, 2), at(0, 0, 0), at(0, 0, 1), at(0, 0, 2));
   // Skin is red-dominated; the clear colour is blue.
   if (!(std::isfinite(at(mid, mid, 0)) && at(mid, mid, 0) > 0.01f && at(mid, mid, 0) > at(mid, mid, 2))) {
     std::fputs("dermis_consumer: error: no skin at the centre of the frame\n", stderr);
@@ -79,6 +80,30 @@ int main() {
     std::fputs("dermis_consumer: error: the corner is not the clear colour\n", stderr);
     return 1;
   }
+  return 0;
+}
+
+}  // namespace
+
+int main() {
+  {
+    Result<egl::HeadlessGl> gl = egl::createHeadlessGlDevice();
+    if (!gl.ok()) {
+      std::fprintf(stderr, "dermis_consumer: error: %s\n", gl.error().describe().c_str());
+      return 1;
+    }
+    if (check("gl", *gl->device) != 0) return 1;
+  }
+#ifdef DERMIS_CONSUMER_VULKAN
+  {
+    Result<std::unique_ptr<rhi::Device>> vulkan = rhi::vulkan::createDevice({});
+    if (!vulkan.ok()) {
+      std::fprintf(stderr, "dermis_consumer: error: %s\n", vulkan.error().describe().c_str());
+      return 1;
+    }
+    if (check("vulkan", **vulkan) != 0) return 1;
+  }
+#endif
   const std::filesystem::path lights =
       std::filesystem::path(DERMIS_CONSUMER_SHADER_DIR) / "include/dermis/lights.glsl";
   if (!std::filesystem::exists(lights)) {
