@@ -343,21 +343,27 @@ TEST_F(PlanOnMock, AFailedFrameLeavesNothingMarkedReusable) {
   add(headDesc("a"));
   add(headDesc("b"));
   ASSERT_EQ(record().passes.size(), 2 * kFirstFrame.size());
-  // A separable kernel needs scratch per character: with no memory for it, the frame fails at a's, after
-  // a's cached lighting was given up; the host drops that list.
+  // A separable kernel needs three scratch textures per character. The fourth allocation failing lets a's
+  // whole chain record (its light texture overwritten by the list) and fails the frame at b's scratch; the
+  // host drops that list.
   RenderSettings bad = settings;
   bad.blurKernel = BlurKernel::SeparableGaussian;  // so both characters must re-light
-  const uint64_t scratch = rhi::textureLevelBytes(rhi::Format::RGBA32F, kLight, kLight);
   FaultInjection faults;
-  faults.memoryBudget = device->liveBytes() + scratch / 2;
+  faults.failAllocation = 4;
   device->setFaultInjection(faults);
+  device->clearCalls();
   auto list = device->createCommandList();
   ASSERT_TRUE(list.ok());
-  EXPECT_FALSE(renderer->recordFrame(*list.value(), camera, lights, bad, target()).ok());
+  ASSERT_FALSE(renderer->recordFrame(*list.value(), camera, lights, bad, target()).ok());
+  std::vector<std::string> labels;
+  for (const BeginDebugLabelCall* call : device->callsOf<BeginDebugLabelCall>())
+    labels.push_back(call->label);
+  ASSERT_TRUE(contains(labels, "dermis.character.b"))
+      << "the frame must fail after a's chain recorded, else it covers no more than a failed allocation";
   device->setFaultInjection({});
-  // a is lit again; b, which the failed frame never reached, still reuses its texture.
+  // Neither may claim the dropped list's results: a recorded over its light texture, b had given its up.
   Passes expected = kFullFrame;
-  expected.push_back("dermis.final");
+  expected.insert(expected.end(), kFullFrame.begin(), kFullFrame.end());
   EXPECT_EQ(record().passes, expected);
 }
 
