@@ -3,11 +3,8 @@
 // stretch map's cost when a pose makes it stale every frame. Times come from GPU timestamps; on llvmpipe they
 // are meaningless, so take figures from a real GPU. Links no image library, so it runs where only the GL
 // driver is present.
-#include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +13,7 @@
 #include "dermis/default_scene.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#include "frame_timing.h"
 #include "headless_device.h"
 #include "plan_scenarios.h"
 #include "sweep.h"
@@ -79,37 +77,6 @@ Result<Options> parse(int argc, char** argv) {
   return o;
 }
 
-// Median per pass over timed frames.
-Result<std::map<std::string, double>> measure(rhi::Device& device, Renderer& renderer, const Camera& camera,
-                                              const std::vector<Light>& lights,
-                                              const RenderSettings& settings, const FrameTarget& target,
-                                              uint32_t frames, CharacterId id, bool newPoseEachFrame) {
-  std::map<std::string, std::vector<double>> samples;
-  for (uint32_t f = 0; f < frames + 3; ++f) {
-    // A transform that changes every frame makes the stretch map stale, as a skinned character's pose does.
-    if (newPoseEachFrame)
-      DERMIS_TRY(
-          renderer.setTransform(id, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1e-4f * (f % 2), 0.0f))));
-    DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
-    DERMIS_TRY(renderer.recordFrame(*list, camera, lights, settings, target));
-    const auto start = std::chrono::steady_clock::now();
-    DERMIS_TRY(device.submit(*list));
-    DERMIS_TRY(device.waitIdle());
-    const double wall =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer.lastTimings());
-    if (f < 3) continue;  // warm-up: pipelines, allocations, clocks
-    for (const PassTiming& t : timings) samples[t.pass].push_back(t.milliseconds);
-    samples["wall"].push_back(wall);  // submit to idle on the CPU clock: the only figure llvmpipe gives
-  }
-  std::map<std::string, double> medians;
-  for (auto& [pass, values] : samples) {
-    std::sort(values.begin(), values.end());
-    medians[pass] = values[values.size() / 2];
-  }
-  return medians;
-}
-
 Status run(const Options& options) {
   DERMIS_ASSIGN_OR_RETURN(cli::HeadlessDevice headless, cli::createHeadlessDevice(options.backend));
   rhi::Device& device = headless.device();
@@ -162,7 +129,6 @@ Status run(const Options& options) {
     DERMIS_ASSIGN_OR_RETURN(CharacterId id, renderer->addCharacter(character));
     for (const Config& config : configs) {
       RenderSettings settings;
-      settings.timestamps = true;
       settings.blurKernel = config.kernel;
       settings.blurImplementation = config.implementation;
       settings.blur = config.blur;
@@ -171,21 +137,29 @@ Status run(const Options& options) {
         settings.blurTaps = config.taps;
       else
         settings.gaussianTaps = config.taps;
-      DERMIS_ASSIGN_OR_RETURN(auto ms, measure(device, *renderer, camera, lights, settings, target,
-                                               options.frames, id, config.newPoseEachFrame));
-      double total = 0;
-      for (auto& [pass, value] : ms)
-        if (pass != "wall") total += value;
+      timing::TimingRun run;
+      run.timedFrames = options.frames;
+      // A transform that changes every frame makes the stretch map stale, as a skinned character's pose does.
+      if (config.newPoseEachFrame)
+        run.beforeFrame = [&](uint32_t f) {
+          return renderer->setTransform(
+              id, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1e-4f * (f % 2), 0.0f)));
+        };
+      DERMIS_ASSIGN_OR_RETURN(timing::FrameTimes ms,
+                              timing::timeFrames(device, *renderer, camera, lights, settings, target, run));
       std::printf("%-6u %-27s %-9s %-5u %-5s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9.2f\n", size,
                   config.blur ? blurKernelName(config.kernel) : "none",
                   config.implementation == Impl::Compute ? "compute" : "fragment", config.taps,
-                  config.newPoseEachFrame ? "each" : "once", ms["shadow"], ms["texture_light"],
-                  ms["dilation"], ms["stretch"], ms["blur"], ms["final"], total, ms["wall"]);
+                  config.newPoseEachFrame ? "each" : "once", ms.pass("shadow"), ms.pass("texture_light"),
+                  ms.pass("dilation"), ms.pass("stretch"), ms.pass("blur"), ms.pass("final"), ms.gpuMs,
+                  ms.wallMs);
       std::fflush(stdout);
     }
   }
-  std::printf("(milliseconds, median of %u frames, GPU timestamps; wall: submit to idle, CPU clock)\n",
-              options.frames);
+  std::printf(
+      "(milliseconds, median of %u frames, GPU timestamps (total: median of the frame's sum); wall: "
+      "record to idle, CPU clock)\n",
+      options.frames);
   return okStatus();
 }
 

@@ -6,11 +6,8 @@
 // single head with shadows.
 #include "plan_scenarios.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <string>
 #include <vector>
 
@@ -19,6 +16,7 @@
 #include "dermis/default_scene.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#include "frame_timing.h"
 
 namespace dermis::bench {
 namespace {
@@ -40,11 +38,6 @@ struct Measured {
   uint64_t planBytes = 0;  // memory of the last frame's planned resources
   std::string lightSizes;  // each character's light-texture side, e.g. "1024,512,256"
 };
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
 
 glm::mat4 pose(uint32_t frame, uint32_t character) {
   const float angle = 0.05f * std::sin(0.3f * float(frame) + float(character));
@@ -84,18 +77,18 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
   std::vector<Light> lights = makeDefaultLights();
   if (!scenario.shadows)
     for (Light& light : lights) light.castsShadows = false;
-  RenderSettings settings;
-  settings.timestamps = true;
+  const RenderSettings settings;
 
   Measured out;
-  std::vector<double> gpu, wall, cpu;
-  for (uint32_t f = 0; f < frames + 3; ++f) {
+  timing::TimingRun run;
+  run.timedFrames = frames;
+  run.beforeFrame = [&](uint32_t f) -> Status {
     if (scenario.animated)
       for (uint32_t i = 0; i < ids.size(); ++i) {
         const glm::mat4 m = pose(f + 1, i);
         DERMIS_TRY(renderer->setJointMatrices(ids[i], std::span(&m, 1)));
       }
-    if (f == frames + 2) {
+    if (f + 1 == run.warmUpFrames + run.timedFrames) {  // the last frame's plan
       DERMIS_ASSIGN_OR_RETURN(FramePlan plan, renderer->plan(camera, lights, settings, target));
       out.planBytes = plan.resourceBytes();
       for (const CharacterPlan& c : plan.characters) {
@@ -104,26 +97,13 @@ Result<Measured> measure(rhi::Device& device, const Scenario& scenario, const Fr
         out.lightSizes += std::to_string(c.lightWidth);
       }
     }
-    const auto start = std::chrono::steady_clock::now();
-    const std::clock_t cpuStart = std::clock();
-    DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
-    DERMIS_TRY(renderer->recordFrame(*list, camera, lights, settings, target));
-    DERMIS_TRY(device.submit(*list));
-    DERMIS_TRY(device.waitIdle());
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const double cpuMs = 1000.0 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-    DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer->lastTimings());
-    if (f < 3) continue;  // warm-up: pipelines, allocations, the first (full) frame of a static scene
-    double total = 0.0;
-    for (const PassTiming& t : timings) total += t.milliseconds;
-    gpu.push_back(total);
-    wall.push_back(ms);
-    cpu.push_back(cpuMs);
-  }
-  out.gpuMs = median(gpu);
-  out.wallMs = median(wall);
-  out.cpuMs = median(cpu);
+    return okStatus();
+  };
+  DERMIS_ASSIGN_OR_RETURN(timing::FrameTimes times,
+                          timing::timeFrames(device, *renderer, camera, lights, settings, target, run));
+  out.gpuMs = times.gpuMs;
+  out.wallMs = times.wallMs;
+  out.cpuMs = times.cpuMs;
   return out;
 }
 

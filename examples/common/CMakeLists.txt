@@ -4,12 +4,19 @@ target_include_directories(dermis_example_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(dermis_example_cli PUBLIC dermis::dermis)
 dermis_set_warnings(dermis_example_cli)
 
+# Timing whole frames (dermis-bench's tables, the sweep's measureFrame).
+add_library(dermis_example_timing STATIC frame_timing.cpp)
+target_include_directories(dermis_example_timing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis_example_timing PUBLIC dermis::dermis)
+dermis_set_warnings(dermis_example_timing)
+
 # Measuring a frame against the CPU reference (dermis-bench's sweep, dermis-render --compare-reference).
 # The final-image comparison runs the core's internal FinalPass, hence the src/ include and dermis::shaders.
 add_library(dermis_example_reference STATIC reference_compare.cpp final_image_compare.cpp)
 target_include_directories(dermis_example_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
   PRIVATE "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(dermis_example_reference PUBLIC dermis::dermis dermis::reference PRIVATE dermis::shaders)
+target_link_libraries(dermis_example_reference PUBLIC dermis::dermis dermis::reference
+  PRIVATE dermis::shaders dermis_example_timing)
 dermis_set_warnings(dermis_example_reference)
 
 # The device of a headless host's --backend (dermis-render, dermis-bench): EGL + GL, or Vulkan.

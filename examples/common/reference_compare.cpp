@@ -1,5 +1,7 @@
 #include "reference_compare.h"
 
+#include "frame_timing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -54,30 +56,16 @@ Result<FrameMeasurement> measureFrame(rhi::Device& device, Renderer& renderer, C
                                       const Camera& camera, std::span<const Light> lights,
                                       RenderSettings settings, const FrameTarget& target,
                                       const reference::ReferenceLight& reference, uint32_t frames) {
-  settings.timestamps = true;
   settings.reuseUnchangedLighting = false;     // every frame renders the whole chain
   settings.directLightingWithoutBlur = false;  // a light texture to read back, blurred or not
-  std::map<std::string, std::vector<double>> samples;
-  std::vector<std::string> order;
-  for (uint32_t f = 0; f < frames + 2; ++f) {
-    DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, device.createCommandList());
-    DERMIS_TRY(renderer.recordFrame(*list, camera, lights, settings, target));
-    DERMIS_TRY(device.submit(*list));
-    DERMIS_TRY(device.waitIdle());
-    DERMIS_ASSIGN_OR_RETURN(std::vector<PassTiming> timings, renderer.lastTimings());
-    if (f < 2) continue;  // warm-up: pipelines, allocations, clocks
-    for (const PassTiming& t : timings) {
-      if (!samples.count(t.pass)) order.push_back(t.pass);
-      samples[t.pass].push_back(t.milliseconds);
-    }
-  }
+  timing::TimingRun run;
+  run.warmUpFrames = 2;
+  run.timedFrames = frames;
+  DERMIS_ASSIGN_OR_RETURN(timing::FrameTimes times,
+                          timing::timeFrames(device, renderer, camera, lights, settings, target, run));
   FrameMeasurement m;
-  for (const std::string& pass : order) {
-    std::vector<double>& values = samples[pass];
-    std::sort(values.begin(), values.end());
-    m.timings.push_back({pass, values[values.size() / 2]});
-    m.totalMs += values[values.size() / 2];
-  }
+  m.timings = times.passes;
+  m.totalMs = times.gpuMs;
   auto read = [&](DebugView view) -> Result<TexturePixels> {
     DERMIS_ASSIGN_OR_RETURN(Renderer::DebugTexture t, renderer.debugTexture(id, view));
     return readTexture(device, t.texture, t.width, t.height, t.format);

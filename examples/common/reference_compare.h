@@ -39,7 +39,7 @@ void applyKernel(RenderSettings& settings, const DiffusionProfile& profile, Blur
 struct FrameMeasurement {
   reference::LightTextureError error;
   std::vector<PassTiming> timings;  // median per pass over the timed frames
-  double totalMs = 0.0;
+  double totalMs = 0.0;             // median over the timed frames of the sum of the passes
 };
 
 // Records `frames` timed frames (after 2 warm-up frames) with `settings` (timestamps on, every frame renders
