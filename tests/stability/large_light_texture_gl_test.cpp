@@ -2,15 +2,18 @@
 // pass. Dilation and blur are off: at this size they take minutes on llvmpipe (jump flooding and a 16-tap
 // blur over 67M texels, each several times the lighting pass's cost, docs/performance.md), beyond the suite's
 // budget; the 1024^2-and-below cases cover them. Reading the texture back would be 1 GiB of floats, so a
-// compute shader scans it on the device, one invocation per row: non-finite texels, covered texels, and
-// covered texels off the exact irradiance I cos(30 degrees) by more than half-float rounding.
+// compute shader (shaders/scan_light.comp) scans it on the device, one invocation per row: non-finite texels,
+// covered texels, and covered texels off the exact irradiance I cos(30 degrees) by more than half-float
+// rounding.
 #include <cmath>
 #include <string>
+#include <string_view>
 
 #include "dermis/rhi/owned.h"
 #include "stability_checks.h"
 #include "stability_fixture.h"
 #include "stability_frame.h"
+#include "stability_shaders.h"
 
 namespace dermis::stability {
 namespace {
@@ -19,30 +22,12 @@ using LargeLightTexture = OnDevice;
 
 constexpr uint32_t kSize = 8192;
 
-constexpr const char* kScanShader = R"(#version 450
-layout(local_size_x = 64) in;
-layout(binding = 0) uniform sampler2D light;
-layout(std140, binding = 1) uniform ScanParams {
-  vec4 expected;  // rgb: the exact irradiance; w: relative tolerance
-  ivec4 size;
-} params;
-layout(std430, binding = 2) writeonly buffer Rows { uvec4 rows[]; };  // non-finite, covered, covered but off
-void main() {
-  int y = int(gl_GlobalInvocationID.x);
-  if (y >= params.size.y) return;
-  uint nonFinite = 0u, covered = 0u, off = 0u;
-  for (int x = 0; x < params.size.x; ++x) {
-    vec4 t = texelFetch(light, ivec2(x, y), 0);
-    if (any(isnan(t)) || any(isinf(t))) {
-      ++nonFinite;
-    } else if (t.a > 0.0) {
-      ++covered;
-      if (any(greaterThan(abs(t.rgb - params.expected.rgb), params.expected.rgb * params.expected.w))) ++off;
-    }
-  }
-  rows[y] = uvec4(nonFinite, covered, off, 0u);
+Result<rhi::ShaderDesc> scanShaderDesc() {
+  for (const shaders::EmbeddedShader& shader : embedded::all())
+    if (std::string_view(shader.name) == "scan_light.comp") return shaders::makeShaderDesc(shader);
+  return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
+                   "scan_light.comp is not among the stability suite's embedded shaders");
 }
-)";
 
 struct ScanParams {
   glm::vec4 expected;
@@ -54,10 +39,8 @@ struct ScanResult {
 };
 
 Result<ScanResult> scan(rhi::Device& device, rhi::TextureHandle light, float expected) {
-  DERMIS_ASSIGN_OR_RETURN(
-      rhi::OwnedShader shader,
-      rhi::own(device,
-               device.createShader({rhi::ShaderStage::Compute, "stability.scan", kScanShader, {}, {}})));
+  DERMIS_ASSIGN_OR_RETURN(rhi::ShaderDesc shaderDesc, scanShaderDesc());
+  DERMIS_ASSIGN_OR_RETURN(rhi::OwnedShader shader, rhi::own(device, device.createShader(shaderDesc)));
   rhi::ComputePipelineDesc desc;
   desc.computeShader = shader.get();
   desc.bindings = {{0, rhi::BindingType::SampledTexture, rhi::StageFlags::Compute},

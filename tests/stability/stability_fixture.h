@@ -1,5 +1,6 @@
 // The fixture of every device-backed stability case: a fresh device from the suite's factory per case,
-// parameterised by backend name, whose driver must report no API error by the end of the case.
+// parameterised by backend name, whose driver must report no API error by the end of the case (its
+// destruction included). A backend this machine lacks skips its cases with the reason.
 #pragma once
 
 #include <memory>
@@ -32,13 +33,16 @@ class OnDevice : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     auto created = createStabilityDevice(GetParam());
+    if (!created.ok() && backendUnavailable(created.error()))
+      GTEST_SKIP() << "backend " << GetParam() << " unavailable: " << created.error().describe();
     ASSERT_TRUE(created.ok()) << "backend " << GetParam() << ": " << created.error().describe();
     backend_ = std::move(created.value());
   }
   void TearDown() override {
-    if (backend_) {
-      EXPECT_EQ(backend_->driverErrorCount(), 0u) << "the driver reported API errors";
-    }
+    if (!backend_) return;
+    backend_->destroyDevice();  // what the driver reports on destruction (leaked objects) counts too
+    EXPECT_EQ(backend_->driverErrorCount(), 0u)
+        << "the " << GetParam() << " driver reported API errors:" << backend_->driverMessages();
   }
   rhi::Device& device() { return backend_->device(); }
 
@@ -47,7 +51,8 @@ class OnDevice : public ::testing::TestWithParam<std::string> {
 
 }  // namespace dermis::stability
 
-// Runs `Suite` over every backend of stabilityBackends(), named by backend ("Backends/Suite.Case/gl").
+// Runs `Suite` over every backend of stabilityBackends(), named by backend ("Backends/Suite.Case/gl",
+// ".../vulkan").
 #define STABILITY_ON_EVERY_BACKEND(Suite)                                             \
   INSTANTIATE_TEST_SUITE_P(                                                           \
       Backends, Suite, ::testing::ValuesIn(::dermis::stability::stabilityBackends()), \
