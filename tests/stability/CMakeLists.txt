@@ -34,7 +34,7 @@ function(dermis_add_stability_gpu_test name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels}")
 endfunction()
 
-dermis_add_stability_gpu_test(dermis_stability_lighting_gl_tests SOURCES lighting_stability_gl_test.cpp)
+dermis_add_stability_gpu_test(dermis_stability_lighting_tests SOURCES lighting_stability_test.cpp)
 
 # CPU only: the diffusion profiles' math at the extremes (profile_cases.h is the GPU kernels' hook).
 dermis_add_test(dermis_stability_profile_tests LABEL stability
@@ -47,15 +47,15 @@ dermis_add_test(dermis_stability_geometry_tests LABEL stability
   LIBRARIES dermis::dermis)
 
 # GPU skinning and refinement under extreme joint matrices (internal headers).
-dermis_add_stability_gpu_test(dermis_stability_skinning_gl_tests SOURCES skinning_stability_gl_test.cpp)
-target_include_directories(dermis_stability_skinning_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+dermis_add_stability_gpu_test(dermis_stability_skinning_tests SOURCES skinning_stability_test.cpp)
+target_include_directories(dermis_stability_skinning_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # Dilation and blur through whole frames at blur radius 0, sub-texel and wider than the character; UV seams.
-dermis_add_stability_gpu_test(dermis_stability_blur_gl_tests SOURCES blur_stability_gl_test.cpp)
+dermis_add_stability_gpu_test(dermis_stability_blur_tests SOURCES blur_stability_test.cpp)
 
 # Whole frames and the texture-space lighting pass on extreme inputs (internal headers for the pass).
-dermis_add_stability_gpu_test(dermis_stability_frame_gl_tests SOURCES frame_stability_gl_test.cpp)
-target_include_directories(dermis_stability_frame_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+dermis_add_stability_gpu_test(dermis_stability_frame_tests SOURCES frame_stability_test.cpp)
+target_include_directories(dermis_stability_frame_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # An 8192^2 light texture (texture lighting and final pass), scanned on the device.
-dermis_add_stability_gpu_test(dermis_stability_large_gl_tests SOURCES large_light_texture_gl_test.cpp)
+dermis_add_stability_gpu_test(dermis_stability_large_tests SOURCES large_light_texture_test.cpp)

@@ -2,7 +2,7 @@
 //
 // The profile math (profile_stability_test.cpp) iterates stabilityProfiles() x kStabilityTexelSizesMm and
 // holds each kernel to finite taps everywhere and energy within kKernelEnergyTolerance of the profile's
-// energyWithin over its support. The GPU kernels (blur_stability_gl_test.cpp) run the stiff case, the
+// energyWithin over its support. The GPU kernels (blur_stability_test.cpp) run the stiff case, the
 // six-Gaussian skin fit, through every kStabilityKernels entry in a whole frame, from sub-texel to wider than
 // the character: every stage finite, and energy on the charts within the bounds the kernels measured there.
 #pragma once

@@ -133,7 +133,7 @@ TEST_P(Frames, DegenerateUvTrianglesRenderFinite) {
 
 // A flat disc of 64 triangles around one 64-valent vertex, Loop-refined twice, through the whole pipeline: a
 // planar cage has a planar limit surface with every normal +Z, so every covered texel and every pixel of the
-// disc is I cos(30 degrees) exactly (half-float conversions as in lighting_stability_gl_test.cpp). A cage
+// disc is I cos(30 degrees) exactly (half-float conversions as in lighting_stability_test.cpp). A cage
 // with an edge shared by three faces fails addCharacter with SubdivTopology, naming the edge.
 TEST_P(Frames, SixtyFourValentDiscRendersExactlyAndANonManifoldCageIsRejected) {
   FrameCase frame = planeFrame();
