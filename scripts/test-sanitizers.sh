@@ -35,7 +35,8 @@ export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions
 # (docs/robustness.md): gl — a stack-use-after-scope in the final pass test's CPU reference
 # (tests/plugin/final_reference.cpp) and a 192-byte leak inside swrast_dri in HostState; vulkan and view —
 # leaks whose stacks lie in libraries the Vulkan loader / GLX dlclose'd, which preloading Mesa's GL libraries
-# does not cover. Pass labels yourself (e.g. -L gl) to run those.
-labels=(-L "unit|stability")
+# does not cover. Pass labels yourself (e.g. -L gl) to run those. The stability cases over Vulkan carry both
+# labels (stability, vulkan) and stay out of the gate with the vulkan ones (-LE vulkan).
+labels=(-L "unit|stability" -LE vulkan)
 (($#)) && labels=()
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 "${labels[@]}" "$@"
