@@ -8,7 +8,7 @@
 //   - a sub-texel separable kernel leaves the light as dilation gave it, up to the half-float store;
 //   - the blur is a weighted mean of covered texels with weights renormalised per texel (blur.glsl), so every
 //     blurred texel lies within [min, max] of the covered input, per channel, up to the half-float store (one
-//     step, 2^-10 relative, llvmpipe's imageStore truncates);
+//     step, 2^-10 relative: llvmpipe's and lavapipe's imageStore truncates);
 //   - energy over the chart texels: sum(blurred) / sum(light). A gather blur conserves it only approximately:
 //     texels near a chart border renormalise over the taps left, and a curved light field's second-order term
 //     does not cancel. The bounds below are the measured ratio with a margin, per radius;
@@ -96,7 +96,8 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
   const ControlMesh cage = makeDefaultHeadCage();
   STABILITY_ASSERT_OK_AND_ASSIGN(RenderMesh mesh, evaluate(topology, cage.positions, cage.uvs));
 
-  // Bounds (energy ratio per channel; seam) from the fixed-radius blur's llvmpipe measurements, with margin:
+  // Bounds (energy ratio per channel; seam) from the fixed-radius blur's llvmpipe measurements, with margin
+  // (lavapipe measures the same values to the digits docs/stability.md lists):
   //   sub-texel (a head kilometres across): the unblurred light; seam 0.016 (the two sides of a seam are
   //   rasterised separately, and
   //               bilinear lookups half a texel from the edge differ by the irradiance's slope there)
@@ -134,8 +135,8 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
             for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
           }
           // Only the separable kernels copy a texel whose Gaussian is sub-texel; the Poisson disc has no such
-          // rule (on llvmpipe 215 chart values of the default head moved by more than 2^-10, cause not yet
-          // traced) and is held to the bounds below.
+          // rule (on llvmpipe and lavapipe alike 215 chart values of the default head moved by more than
+          // 2^-10, cause not yet traced) and is held to the bounds below.
           if (c.subTexel && run.kernel != BlurKernel::PoissonDisc && d[3] > 0.0f) {
             for (int k = 0; k < 3; ++k) subTexelChanged += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
           }

@@ -1,5 +1,6 @@
 // An 8192^2 light texture (512 MiB of RGBA16F) through texture-space lighting with shadows and the final
-// pass. Dilation and blur are off: at this size they take minutes on llvmpipe (jump flooding and a 16-tap
+// pass, at full size on both backends (about 8 s each on llvmpipe and lavapipe, with validation on Vulkan).
+// Dilation and blur are off: at this size they take minutes on llvmpipe (jump flooding and a 16-tap
 // blur over 67M texels, each several times the lighting pass's cost, docs/performance.md), beyond the suite's
 // budget; the 1024^2-and-below cases cover them. Reading the texture back would be 1 GiB of floats, so a
 // compute shader (shaders/scan_light.comp) scans it on the device, one invocation per row: non-finite texels,

@@ -5,9 +5,10 @@
 //
 // Tolerances are half-float conversions, counted per stage (every texture here is RGBA16F). A conversion
 // that rounds to nearest is off by at most half a step, 2^-11 of the value; one that truncates (llvmpipe's
-// imageStore does: the compute blur's weighted mean of a constant, a few float roundings below it, lands one
-// step lower) by less than a step, 2^-10. Light texture: one rounding (2^-11). Dilated: copies it (2^-11).
-// Blurred: that plus a truncating store (3 x 2^-11). Final image: that plus the target's rounding (2^-9).
+// and lavapipe's imageStore does: the compute blur's weighted mean of a constant, a few float roundings below
+// it, lands one step lower) by less than a step, 2^-10. Light texture: one rounding (2^-11). Dilated: copies
+// it (2^-11). Blurred: that plus a truncating store (3 x 2^-11). Final image: that plus the target's rounding
+// (2^-9).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
