@@ -1,8 +1,12 @@
-# OpenGL 4.5 core windows through GLFW, with a GL device on the window's context: for interactive hosts such
-# as dermis-view.
+# GLFW windows for interactive hosts such as dermis-view: OpenGL 4.5 core windows with a GL device on the
+# window's context, and (with the Vulkan backend) Vulkan surfaces on windows without a context.
 add_library(dermis_glfw STATIC src/glfw_window.cpp)
 add_library(dermis::glfw ALIAS dermis_glfw)
 target_include_directories(dermis_glfw PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 # glfw is public: hosts drive the window (events, buffer swaps) through Window::handle().
 target_link_libraries(dermis_glfw PUBLIC dermis::rhi_gl dermis::dermis glfw)
+if(DERMIS_WITH_VULKAN)
+  target_sources(dermis_glfw PRIVATE src/glfw_vulkan.cpp)
+  target_link_libraries(dermis_glfw PUBLIC Vulkan::Vulkan)
+endif()
 dermis_set_warnings(dermis_glfw)

@@ -39,29 +39,38 @@ Result<std::unique_ptr<Window>> Window::create(const WindowDesc& desc) {
                          " must be at least 1x1");
   if (liveWindows == 0 && !glfwInit()) return failure(MessageId::GlfwInit, "glfwInit: " + lastGlfwError());
 
+  const bool openGl = desc.api == WindowApi::OpenGl;
   glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_API);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, desc.debug ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_VISIBLE, desc.visible ? GLFW_TRUE : GLFW_FALSE);
-  // The device needs no depth or stencil in the window: it renders into its own targets, and hosts present.
-  glfwWindowHint(GLFW_DEPTH_BITS, 0);
-  glfwWindowHint(GLFW_STENCIL_BITS, 0);
+  if (openGl) {
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, desc.debug ? GLFW_TRUE : GLFW_FALSE);
+    // The device needs no depth or stencil in the window: it renders into its own targets, and hosts present.
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
+  } else {
+    // No context: a Vulkan swapchain owns the window's pixels.
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  }
   GLFWwindow* window =
       glfwCreateWindow(int(desc.width), int(desc.height), desc.title.c_str(), nullptr, nullptr);
   if (!window) {
-    Error error = failure(MessageId::GlfwWindow, "glfwCreateWindow " + std::to_string(desc.width) + "x" +
-                                                     std::to_string(desc.height) +
-                                                     " with an OpenGL 4.5 core context: " + lastGlfwError());
+    Error error = failure(
+        MessageId::GlfwWindow,
+        "glfwCreateWindow " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+            (openGl ? " with an OpenGL 4.5 core context: " : " without a client API: ") + lastGlfwError());
     if (liveWindows == 0) glfwTerminate();
     return error;
   }
   ++liveWindows;
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(desc.vsync ? 1 : 0);
+  if (openGl) {
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(desc.vsync ? 1 : 0);
+  }
   return std::unique_ptr<Window>(new Window(window));
 }
 
@@ -79,6 +88,9 @@ void* Window::getProcAddress(const char* name) {
 }
 
 Result<WindowGl> createWindowGlDevice(const WindowDesc& desc, rhi::LogCallback log) {
+  if (desc.api != WindowApi::OpenGl)
+    return makeError(ErrorCode::InvalidArgument, MessageId::GlfwWindow,
+                     "createWindowGlDevice: a GL device needs a window with WindowApi::OpenGl");
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Window> window, Window::create(desc));
   rhi::gl::GlDeviceDesc deviceDesc;
   deviceDesc.getProcAddress = &Window::getProcAddress;

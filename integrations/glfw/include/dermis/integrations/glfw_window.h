@@ -1,5 +1,6 @@
-// A GLFW window with an OpenGL 4.5 core context, and a GL device on that context. Includes no GLFW or GL
-// header. GLFW must be driven from the main thread, so every function here is for the main thread only.
+// A GLFW window with an OpenGL 4.5 core context, and a GL device on that context; or a window without a
+// context for a Vulkan host (glfw_vulkan.h makes its surface). Includes no GLFW, GL or Vulkan header. GLFW
+// must be driven from the main thread, so every function here is for the main thread only.
 #pragma once
 
 #include <cstdint>
@@ -13,20 +14,26 @@ struct GLFWwindow;
 
 namespace dermis::glfw {
 
+// What the window's pixels come from: an OpenGL 4.5 core context, or none (GLFW_NO_API), for hosts that
+// present through a Vulkan swapchain on the window's surface.
+enum class WindowApi : uint8_t { OpenGl, None };
+
 struct WindowDesc {
   std::string title = "Dermis";
+  WindowApi api = WindowApi::OpenGl;
   uint32_t width = 1280;  // in screen coordinates; the framebuffer may be larger on high-DPI displays
   uint32_t height = 720;
   bool visible = true;
-  bool debug = true;  // a debug context (more driver messages), and GL debug output on the device
-  bool vsync = true;  // swap interval 1; off for benchmarks and batch runs
+  bool debug = true;  // a debug context (more driver messages), and GL debug output on the device; GL only
+  bool vsync =
+      true;  // swap interval 1; off for benchmarks and batch runs; GL only (Vulkan: the present mode)
 };
 
 class Window {
  public:
-  // Initialises GLFW on first use, creates the window and makes its context current on the calling thread.
-  // Errors: GlfwInit (no display, no usable platform) or GlfwWindow (no OpenGL 4.5 core context), each with
-  // GLFW's own description. Nothing is left behind on failure.
+  // Initialises GLFW on first use, creates the window and (WindowApi::OpenGl) makes its context current on
+  // the calling thread. Errors: GlfwInit (no display, no usable platform) or GlfwWindow (no OpenGL 4.5 core
+  // context, no window), each with GLFW's own description. Nothing is left behind on failure.
   static Result<std::unique_ptr<Window>> create(const WindowDesc& desc = {});
 
   // Destroys the window, and terminates GLFW once no other Window of this process exists.
@@ -37,6 +44,7 @@ class Window {
   // For the host's event loop, input and buffer swaps.
   GLFWwindow* handle() const { return window_; }
 
+  // GL windows only; a window without a context has nothing to make current.
   void makeCurrent();
 
   // glfwGetProcAddress, usable as rhi::gl::GetProcAddressFn (a context must be current).
