@@ -14,8 +14,13 @@ using cli::parseUnsigned;
 
 const char* usage() {
   return "usage: dermis-view [FILE.glb|FILE.gltf] [options]\n"
-         "  Shows a skin-shaded character in a window (GLFW, OpenGL 4.5 core). Without FILE it shows the\n"
-         "  embedded default head; an animated glTF plays its first animation.\n"
+         "  Shows a skin-shaded character in a window (GLFW; OpenGL 4.5 core or Vulkan 1.3). Without FILE "
+         "it\n"
+         "  shows the embedded default head; an animated glTF plays its first animation.\n"
+         "  --backend API      gl (OpenGL 4.5 on the window's context, the default) or vulkan (Vulkan 1.3,\n"
+         "                     a swapchain on the window's surface)\n"
+         "  --validate         with --backend vulkan: the Khronos validation layer on; any message it\n"
+         "                     reports ends the run with an error\n"
          "  --flip-uv          v -> 1 - v, for assets with a bottom-left UV origin (the Lee Perry-Smith "
          "head)\n"
          "  --material FILE    Dermis material description (JSON) replacing the asset's material\n"
@@ -57,6 +62,13 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       DERMIS_ASSIGN_OR_RETURN(std::string frames, value());
       if (!parseUnsigned(frames, options.frames) || options.frames == 0)
         return optionError("--frames '" + frames + "' is not a whole number of at least 1");
+    } else if (arg == "--backend") {
+      DERMIS_ASSIGN_OR_RETURN(std::string backend, value());
+      if (backend != "gl" && backend != "vulkan")
+        return optionError("--backend '" + backend + "' is neither gl nor vulkan");
+      options.backend = backend == "vulkan" ? Backend::Vulkan : Backend::Gl;
+    } else if (arg == "--validate") {
+      options.validate = true;
     } else if (arg == "--screenshot") {
       DERMIS_ASSIGN_OR_RETURN(options.screenshot, value());
     } else if (arg == "--view") {
@@ -73,6 +85,8 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       options.scene = arg;
     }
   }
+  if (options.validate && options.backend != Backend::Vulkan)
+    return optionError("--validate applies to --backend vulkan");
   if (!options.material.empty() && options.scene.empty())
     return optionError("--material applies to a glTF scene; the default head has its own material");
   return options;

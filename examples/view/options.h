@@ -10,6 +10,9 @@
 
 namespace dermis::view {
 
+// The graphics API behind the window: OpenGL 4.5 (the window's context) or Vulkan 1.3 (a swapchain).
+enum class Backend : uint8_t { Gl, Vulkan };
+
 struct Options {
   std::string scene;     // .gltf/.glb to show; empty: the embedded default head
   std::string material;  // Dermis material description (sidecar JSON) replacing the asset's; empty: none
@@ -20,6 +23,8 @@ struct Options {
   uint32_t frames = 0;     // render this many frames, then exit; 0: until the window is closed
   std::string screenshot;  // write the last frame here; empty: none
   ViewMode view = ViewMode::Final;
+  Backend backend = Backend::Gl;
+  bool validate = false;  // Vulkan: the Khronos validation layer on, any message fails the run
   bool help = false;
 };
 

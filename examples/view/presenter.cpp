@@ -5,37 +5,10 @@
 #include <algorithm>
 #include <string>
 
+#include "present_shaders.h"
+
 namespace dermis::view {
 namespace {
-
-// One triangle covering the viewport; uv spans [0, 1] over the visible part.
-constexpr const char* kVertexShader = R"(#version 450 core
-out vec2 uv;
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  uv = corner;
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
-// Sampling decodes sRGB textures to linear, so every format arrives linear and is encoded the same way; the
-// window's framebuffer is not sRGB-capable everywhere (Xvfb's visuals are not), so the shader encodes itself.
-constexpr const char* kFragmentShader = R"(#version 450 core
-layout(binding = 0) uniform sampler2D source;
-uniform bool grey;
-uniform float scale;
-in vec2 uv;
-out vec4 colour;
-vec3 encodeSrgb(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
-void main() {
-  vec4 texel = texture(source, uv);
-  vec3 value = grey ? texel.rrr : texel.rgb;
-  colour = vec4(encodeSrgb(value * scale), 1.0);
-}
-)";
 
 GLADapiproc loadFunction(void* userptr, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<rhi::gl::GetProcAddressFn*>(userptr))(name));
@@ -45,7 +18,11 @@ Error glError(std::string message) {
   return makeError(ErrorCode::ShaderCompile, MessageId::RendererShader, "dermis-view presenter: " + message);
 }
 
-Result<GLuint> compile(const GladGLContext& gl, GLenum stage, const char* source) {
+// The shared presenter shader's GLSL text (examples/view/shaders).
+Result<GLuint> compile(const GladGLContext& gl, GLenum stage, const char* name) {
+  const dermis::shaders::EmbeddedShader* embedded = shaders::find(name);
+  if (!embedded) return glError(std::string("no embedded shader ") + name);
+  const char* source = embedded->text;
   const GLuint shader = gl.CreateShader(stage);
   gl.ShaderSource(shader, 1, &source, nullptr);
   gl.CompileShader(shader);
@@ -72,8 +49,8 @@ Result<std::unique_ptr<Presenter>> Presenter::create(rhi::gl::GetProcAddressFn g
                      "dermis-view presenter: could not load OpenGL on the window's context");
   const GladGLContext& gl = *presenter->gl_;
 
-  DERMIS_ASSIGN_OR_RETURN(GLuint vertex, compile(gl, GL_VERTEX_SHADER, kVertexShader));
-  Result<GLuint> fragment = compile(gl, GL_FRAGMENT_SHADER, kFragmentShader);
+  DERMIS_ASSIGN_OR_RETURN(GLuint vertex, compile(gl, GL_VERTEX_SHADER, "present.vert"));
+  Result<GLuint> fragment = compile(gl, GL_FRAGMENT_SHADER, "present.frag");
   if (!fragment.ok()) {
     gl.DeleteShader(vertex);
     return fragment.error();

@@ -2,13 +2,12 @@
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
 #include <string>
 
 namespace dermis::view {
 
-Result<std::unique_ptr<UiContext>> UiContext::create(GLFWwindow* window) {
+Result<std::unique_ptr<UiContext>> UiContext::create(GLFWwindow* window, Api api) {
   // Headers and libimgui.a from different ImGui versions would disagree on struct layouts and corrupt memory.
   if (!IMGUI_CHECKVERSION())
     return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceLoaderFailed,
@@ -20,30 +19,22 @@ Result<std::unique_ptr<UiContext>> UiContext::create(GLFWwindow* window) {
   // No imgui.ini: window positions are not worth a file in whatever directory the viewer runs from.
   io.IniFilename = nullptr;
   ImGui::StyleColorsDark();
-  ui->glfwBackend_ = ImGui_ImplGlfw_InitForOpenGL(window, true);
-  // GLSL 4.50 picks the backend's "410 core" shaders, which a core-profile context accepts.
-  ui->openGlBackend_ = ui->glfwBackend_ && ImGui_ImplOpenGL3_Init("#version 450");
-  if (!ui->openGlBackend_)
+  ui->glfwBackend_ = api == Api::OpenGl ? ImGui_ImplGlfw_InitForOpenGL(window, true)
+                                        : ImGui_ImplGlfw_InitForVulkan(window, true);
+  if (!ui->glfwBackend_)
     return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceLoaderFailed,
-                     "Dear ImGui's OpenGL 3 backend could not load OpenGL on the window's context");
+                     "Dear ImGui's GLFW backend could not be initialised on the window");
   return ui;
 }
 
 UiContext::~UiContext() {
-  if (openGlBackend_) ImGui_ImplOpenGL3_Shutdown();
   if (glfwBackend_) ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
 }
 
 void UiContext::newFrame() {
-  ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
-}
-
-void UiContext::render() {
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 }  // namespace dermis::view

@@ -1,5 +1,6 @@
-// Dear ImGui's lifetime in dermis-view: the context with Debian's GLFW and OpenGL 3 backends (both compiled
-// into libimgui.a), on the window's current GL context.
+// Dear ImGui's lifetime in dermis-view: the context and Debian's GLFW platform backend (compiled into
+// libimgui.a). The renderer backend (OpenGL 3 or Vulkan) belongs to the view backend, which initialises it
+// after this and shuts it down before this is destroyed.
 #pragma once
 
 #include <memory>
@@ -12,21 +13,20 @@ namespace dermis::view {
 
 class UiContext {
  public:
+  enum class Api { OpenGl, Vulkan };
+
   // Installs ImGui's GLFW callbacks on `window`; callbacks the host set before are chained, not replaced.
-  static Result<std::unique_ptr<UiContext>> create(GLFWwindow* window);
+  static Result<std::unique_ptr<UiContext>> create(GLFWwindow* window, Api api);
   ~UiContext();
   UiContext(const UiContext&) = delete;
   UiContext& operator=(const UiContext&) = delete;
 
-  // Starts a UI frame: after polling events, before any ImGui widget or input query.
+  // The platform half of a UI frame, after the renderer backend's NewFrame: input, then ImGui::NewFrame.
   void newFrame();
-  // Draws the frame's widgets over whatever the back buffer holds.
-  void render();
 
  private:
   UiContext() = default;
   bool glfwBackend_ = false;
-  bool openGlBackend_ = false;
 };
 
 }  // namespace dermis::view

@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "dermis/default_scene.h"
-#include "dermis/rhi/gl/gl_device.h"
 #include "screenshot.h"
 
 namespace dermis::view {
@@ -41,13 +40,17 @@ Result<std::unique_ptr<Viewer>> Viewer::create(const Options& options) {
   windowDesc.height = options.height;
   // A fixed frame count is for scripts and tests: as fast as it goes, not at the display's rate.
   windowDesc.vsync = options.frames == 0;
-  DERMIS_ASSIGN_OR_RETURN(viewer->gl_, glfw::createWindowGlDevice(windowDesc));
+  if (options.backend == Backend::Vulkan) {
+    DERMIS_ASSIGN_OR_RETURN(viewer->backend_, createVulkanBackend(windowDesc, options.validate));
+  } else {
+    DERMIS_ASSIGN_OR_RETURN(viewer->backend_, createGlBackend(windowDesc));
+  }
+  GLFWwindow* window = viewer->backend_->window().handle();
   // Before ImGui's backend, which chains to callbacks already set.
-  glfwSetWindowUserPointer(viewer->gl_.window->handle(), viewer.get());
-  glfwSetKeyCallback(viewer->gl_.window->handle(), &Viewer::onKey);
-  DERMIS_ASSIGN_OR_RETURN(viewer->presenter_, Presenter::create(&glfw::Window::getProcAddress));
-  DERMIS_ASSIGN_OR_RETURN(viewer->ui_, UiContext::create(viewer->gl_.window->handle()));
-  DERMIS_ASSIGN_OR_RETURN(viewer->renderer_, Renderer::create(*viewer->gl_.device));
+  glfwSetWindowUserPointer(window, viewer.get());
+  glfwSetKeyCallback(window, &Viewer::onKey);
+  DERMIS_TRY(viewer->backend_->initUi());
+  DERMIS_ASSIGN_OR_RETURN(viewer->renderer_, Renderer::create(viewer->backend_->device()));
   DERMIS_ASSIGN_OR_RETURN(viewer->character_, viewer->renderer_->addCharacter(viewer->scene_.character));
 
   viewer->camera_.frame(viewer->scene_.bounds, float(options.width) / float(options.height));
@@ -83,43 +86,30 @@ void Viewer::handleInput() {
   if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
 }
 
-Status Viewer::renderFrame(uint32_t width, uint32_t height, double seconds) {
-  DERMIS_TRY(targets_.resize(*gl_.device, width, height));
+Status Viewer::recordFrame(rhi::CommandList& list, uint32_t width, uint32_t height, double seconds) {
+  DERMIS_TRY(targets_.resize(backend_->device(), width, height));
   if (scene_.character.cage.isSkinned())
     DERMIS_TRY(renderer_->setJointMatrices(character_, poseAt(scene_, seconds)));
-  DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<rhi::CommandList> list, gl_.device->createCommandList());
   const Camera camera = camera_.camera(float(width) / float(height));
-  DERMIS_TRY(
-      renderer_->recordFrame(*list, camera, lights_, controls_.settings, targets_.target(kClearColor)));
-  DERMIS_TRY(gl_.device->submit(*list));
-  // The newest frame whose queries have landed, usually a frame or two behind.
-  Result<std::vector<PassTiming>> timings = renderer_->lastTimings();
-  if (timings.ok() && !timings->empty()) timings_ = std::move(timings.value());
-  return okStatus();
+  return renderer_->recordFrame(list, camera, lights_, controls_.settings, targets_.target(kClearColor));
 }
 
-PresentSource Viewer::presentSource() {
+ShownTexture Viewer::shownTexture() {
   viewNote_.clear();
   if (controls_.view == ViewMode::Final)
-    return {rhi::gl::nativeTexture(*gl_.device, targets_.color()), FrameTargets::kColorFormat,
-            targets_.width(), targets_.height(), 1.0f};
+    return {targets_.color(), FrameTargets::kColorFormat, targets_.width(), targets_.height(), 1.0f};
   Result<Renderer::DebugTexture> debug = renderer_->debugTexture(character_, debugViewOf(controls_.view));
   if (!debug.ok()) {
     viewNote_ = "not shown: " + debug.error().message;
     return {};
   }
-  return {rhi::gl::nativeTexture(*gl_.device, debug->texture), debug->format, debug->width, debug->height,
-          controls_.viewScale};
-}
-
-Status Viewer::writeWindow(const std::filesystem::path& path, uint32_t width, uint32_t height) {
-  const std::vector<uint8_t> pixels = presenter_->readPixels(width, height);
-  return writeScreenshot(path, pixels, width, height);
+  return {debug->texture, debug->format, debug->width, debug->height, controls_.viewScale};
 }
 
 Result<RunSummary> Viewer::run() {
-  GLFWwindow* window = gl_.window->handle();
-  const std::string deviceName = gl_.device->info().name + ", " + gl_.device->info().version;
+  GLFWwindow* window = backend_->window().handle();
+  const rhi::DeviceInfo& deviceInfo = backend_->device().info();
+  const std::string deviceName = deviceInfo.name + ", " + deviceInfo.version;
   RunSummary summary;
   const double start = glfwGetTime();
   double previous = start;
@@ -138,7 +128,7 @@ Result<RunSummary> Viewer::run() {
       continue;
     }
 
-    ui_->newFrame();
+    backend_->newUiFrame();
     handleInput();
     PanelInfo info;
     info.device = deviceName;
@@ -149,21 +139,32 @@ Result<RunSummary> Viewer::run() {
     info.screenshotNote = screenshotNote_;
     const bool screenshot = drawPanel(controls_, info) || std::exchange(screenshotKey_, false);
 
-    DERMIS_TRY(renderFrame(uint32_t(width), uint32_t(height), glfwGetTime() - start));
-    presenter_->draw(presentSource(), uint32_t(width), uint32_t(height));
-    ui_->render();
+    ImGui::Render();
+
+    const bool last =
+        (options_.frames != 0 && summary.frames + 1 >= options_.frames) || glfwWindowShouldClose(window);
+    const bool writeLast = last && !options_.screenshot.empty();
+    FrameRequest request;
+    request.width = uint32_t(width);
+    request.height = uint32_t(height);
+    const double seconds = glfwGetTime() - start;
+    request.record = [&](rhi::CommandList& list) {
+      return recordFrame(list, request.width, request.height, seconds);
+    };
+    request.shown = [&] { return shownTexture(); };
+    request.readBack = screenshot || writeLast;
+    DERMIS_ASSIGN_OR_RETURN(const std::vector<uint8_t> pixels, backend_->drawFrame(request));
+    // The newest frame whose queries have landed, usually a frame or two behind.
+    Result<std::vector<PassTiming>> timings = renderer_->lastTimings();
+    if (timings.ok() && !timings->empty()) timings_ = std::move(timings.value());
 
     ++summary.frames;
-    const bool last =
-        (options_.frames != 0 && summary.frames >= options_.frames) || glfwWindowShouldClose(window);
     if (screenshot) {
       const std::filesystem::path path = nextScreenshotPath();
-      const Status written = writeWindow(path, uint32_t(width), uint32_t(height));
+      const Status written = writeScreenshot(path, pixels, request.width, request.height);
       screenshotNote_ = written.ok() ? "wrote " + path.string() : written.error().describe();
     }
-    if (last && !options_.screenshot.empty())
-      DERMIS_TRY(writeWindow(options_.screenshot, uint32_t(width), uint32_t(height)));
-    glfwSwapBuffers(window);
+    if (writeLast) DERMIS_TRY(writeScreenshot(options_.screenshot, pixels, request.width, request.height));
 
     const double now = glfwGetTime();
     const double milliseconds = 1000.0 * (now - previous);

@@ -7,16 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "dermis/integrations/glfw_window.h"
 #include "dermis/lights.h"
 #include "dermis/renderer.h"
 #include "frame_targets.h"
 #include "options.h"
 #include "orbit_camera.h"
 #include "panel.h"
-#include "presenter.h"
 #include "scene_loader.h"
-#include "ui_context.h"
+#include "view_backend.h"
 
 namespace dermis::view {
 
@@ -28,7 +26,7 @@ struct RunSummary {
 
 class Viewer {
  public:
-  // Opens the window, creates the device, renderer and UI, and adds the scene's character.
+  // Opens the window, creates the device (options.backend), renderer and UI, and adds the scene's character.
   static Result<std::unique_ptr<Viewer>> create(const Options& options);
 
   // Runs until the window is closed or options.frames frames have been shown.
@@ -41,17 +39,15 @@ class Viewer {
   // within one slow llvmpipe frame would never be seen.
   static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
   void handleInput();
-  Status renderFrame(uint32_t width, uint32_t height, double seconds);
+  // Dermis's frame: the pose at `seconds` and Renderer::recordFrame into the window-sized targets.
+  Status recordFrame(rhi::CommandList& list, uint32_t width, uint32_t height, double seconds);
   // The texture the window shows this frame: the final image or the chosen debug view.
-  PresentSource presentSource();
-  Status writeWindow(const std::filesystem::path& path, uint32_t width, uint32_t height);
+  ShownTexture shownTexture();
 
-  // Declaration order is teardown order reversed: everything on the device goes before the device, and the
-  // device and GL users before the window's context.
+  // Declaration order is teardown order reversed: everything on the device goes before the backend, which
+  // holds the device, the UI's renderer and the window.
   Options options_;
-  glfw::WindowGl gl_;
-  std::unique_ptr<Presenter> presenter_;
-  std::unique_ptr<UiContext> ui_;
+  std::unique_ptr<ViewBackend> backend_;
   std::unique_ptr<Renderer> renderer_;
   FrameTargets targets_;
   Scene scene_;
