@@ -24,6 +24,10 @@ struct ShownTexture {
   rhi::Format format = rhi::Format::Undefined;
   uint32_t width = 0, height = 0;
   float scale = 1.0f;  // multiplies the (linear) value before display encoding
+  // Row 0 is the picture's top: the final image on a device with DeviceInfo::originTopLeft (Vulkan). Every
+  // intermediate texture, and everything on GL, has row 0 at the bottom (GL's convention, which Dermis's
+  // texture-space and shadow passes keep on Vulkan too); the backends show both upright.
+  bool topRowFirst = false;
 };
 
 struct FrameRequest {

@@ -97,7 +97,12 @@ Status Viewer::recordFrame(rhi::CommandList& list, uint32_t width, uint32_t heig
 ShownTexture Viewer::shownTexture() {
   viewNote_.clear();
   if (controls_.view == ViewMode::Final)
-    return {targets_.color(), FrameTargets::kColorFormat, targets_.width(), targets_.height(), 1.0f};
+    return {targets_.color(),
+            FrameTargets::kColorFormat,
+            targets_.width(),
+            targets_.height(),
+            1.0f,
+            backend_->device().info().originTopLeft};
   Result<Renderer::DebugTexture> debug = renderer_->debugTexture(character_, debugViewOf(controls_.view));
   if (!debug.ok()) {
     viewNote_ = "not shown: " + debug.error().message;

@@ -120,7 +120,8 @@ class VulkanBackend final : public ViewBackend {
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;         // linear, as on GL
+  VkSampler nearestSampler_ = VK_NULL_HANDLE;  // for formats the device cannot filter (D32F on lavapipe)
   VkDescriptorPool presenterPool_ = VK_NULL_HANDLE;
   VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
   VkCommandPool commandPool_ = VK_NULL_HANDLE;
@@ -179,6 +180,7 @@ VulkanBackend::~VulkanBackend() {
     vkDestroyCommandPool(vkDevice(), commandPool_, nullptr);
     vkDestroyDescriptorPool(vkDevice(), imguiPool_, nullptr);
     vkDestroyDescriptorPool(vkDevice(), presenterPool_, nullptr);
+    vkDestroySampler(vkDevice(), nearestSampler_, nullptr);
     vkDestroySampler(vkDevice(), sampler_, nullptr);
     vkDestroyPipeline(vkDevice(), pipeline_, nullptr);
     vkDestroyPipelineLayout(vkDevice(), pipelineLayout_, nullptr);
@@ -337,6 +339,9 @@ Status VulkanBackend::createPresenter() {
   samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW =
       VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   VIEW_VK(vkCreateSampler(vkDevice(), &samplerInfo, nullptr, &sampler_));
+  samplerInfo.magFilter = VK_FILTER_NEAREST;
+  samplerInfo.minFilter = VK_FILTER_NEAREST;
+  VIEW_VK(vkCreateSampler(vkDevice(), &samplerInfo, nullptr, &nearestSampler_));
   const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight};
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.maxSets = kFramesInFlight;
@@ -539,7 +544,12 @@ Status VulkanBackend::showTexture(FrameSlot& slot, const ShownTexture& shown, Vk
   viewInfo.subresourceRange = {
       VkImageAspectFlags(depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT), 0, 1, 0, 1};
   VIEW_VK(vkCreateImageView(vkDevice(), &viewInfo, nullptr, &slot.shownView));
-  VkDescriptorImageInfo imageInfo{sampler_, slot.shownView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  // Linear filtering where the format allows it; GL filters depth textures regardless, Vulkan need not.
+  VkFormatProperties properties;
+  vkGetPhysicalDeviceFormatProperties(vk_->physicalDevice, format, &properties);
+  const bool linear = properties.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  VkDescriptorImageInfo imageInfo{linear ? sampler_ : nearestSampler_, slot.shownView,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstSet = slot.shownSet;
   write.dstBinding = 0;
@@ -702,12 +712,18 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
         std::min(float(extent_.width) / float(shown.width), float(extent_.height) / float(shown.height));
     const float width = std::floor(float(shown.width) * fit + 0.5f);
     const float height = std::floor(float(shown.height) * fit + 0.5f);
-    const VkViewport viewport{std::floor((float(extent_.width) - width) / 2.0f),
-                              std::floor((float(extent_.height) - height) / 2.0f),
-                              width,
-                              height,
-                              0.0f,
-                              1.0f};
+    VkViewport viewport{std::floor((float(extent_.width) - width) / 2.0f),
+                        std::floor((float(extent_.height) - height) / 2.0f),
+                        width,
+                        height,
+                        0.0f,
+                        1.0f};
+    // The presenter puts texture row 0 at the top of a Vulkan viewport; a texture with row 0 at the bottom
+    // is shown through a flipped one (negative height, core since Vulkan 1.1), as GL shows it.
+    if (!shown.topRowFirst) {
+      viewport.y += viewport.height;
+      viewport.height = -viewport.height;
+    }
     const VkRect2D scissor{{0, 0}, extent_};
     vkCmdSetViewport(cb, 0, 1, &viewport);
     vkCmdSetScissor(cb, 0, 1, &scissor);

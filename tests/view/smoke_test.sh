@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
 # dermis-view smoke test: five frames of the default head in a 640x360 window under Xvfb, then a check of the
-# screenshot. Usage: smoke_test.sh VIEWER CHECKER OUT.png. Exits 77 (CTest's skip code here) without Xvfb.
+# screenshot. Usage: smoke_test.sh VIEWER CHECKER OUT.png [REFERENCE.png] [-- VIEWER OPTIONS...]: with
+# REFERENCE (another backend's screenshot), the checker also compares the two; the options go to the viewer
+# (--backend vulkan --validate). Exits 77 (CTest's skip code here) without Xvfb.
 set -euo pipefail
 viewer=$1 checker=$2 out=$3
+shift 3
+reference=()
+if [[ $# -gt 0 && $1 != -- ]]; then
+  reference=("$1")
+  shift
+fi
+[[ $# -gt 0 && $1 == -- ]] && shift
 for tool in xvfb-run xauth; do
   if ! command -v "$tool" >/dev/null; then
     echo "SKIP: $tool not found (Debian packages xvfb and xauth; scripts/install-deps.sh installs them)"
@@ -11,5 +20,5 @@ for tool in xvfb-run xauth; do
 done
 rm -f "$out"
 # -a picks a free display number, so parallel runs do not collide.
-xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" --frames 5 --size 640x360 --screenshot "$out"
-"$checker" "$out" 640 360
+xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" "$@" --frames 5 --size 640x360 --screenshot "$out"
+"$checker" "$out" 640 360 "${reference[@]}"

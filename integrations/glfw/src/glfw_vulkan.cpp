@@ -10,9 +10,10 @@
 namespace dermis::glfw {
 namespace {
 
+// ": " and GLFW's description of its last error, or nothing when it reported none.
 std::string glfwDescription() {
   const char* description = nullptr;
-  return glfwGetError(&description) != GLFW_NO_ERROR && description ? description : "no GLFW error reported";
+  return glfwGetError(&description) != GLFW_NO_ERROR && description ? std::string(": ") + description : "";
 }
 
 }  // namespace
@@ -20,13 +21,14 @@ std::string glfwDescription() {
 Result<std::vector<std::string>> requiredVulkanInstanceExtensions() {
   if (!glfwVulkanSupported())
     return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceNoVulkanDevice,
-                     "GLFW found no Vulkan loader (libvulkan.so.1) with a driver: " + glfwDescription());
+                     "GLFW found no Vulkan loader (libvulkan.so.1; Debian: libvulkan1)" + glfwDescription());
   uint32_t count = 0;
   const char** names = glfwGetRequiredInstanceExtensions(&count);
   if (!names || count == 0)
-    return makeError(
-        ErrorCode::Unsupported, rhi::MessageId::DeviceNoVulkanDevice,
-        "the Vulkan loader offers no window-surface extensions for this platform: " + glfwDescription());
+    return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceNoVulkanDevice,
+                     "no Vulkan driver offers window surfaces on this display (is one installed, such as "
+                     "Mesa's lavapipe from mesa-vulkan-drivers, and not hidden by VK_ICD_FILENAMES?)" +
+                         glfwDescription());
   return std::vector<std::string>(names, names + count);
 }
 
@@ -34,9 +36,9 @@ Result<VkSurfaceKHR> createVulkanSurface(const Window& window, VkInstance instan
   VkSurfaceKHR surface = VK_NULL_HANDLE;
   const VkResult result = glfwCreateWindowSurface(instance, window.handle(), nullptr, &surface);
   if (result != VK_SUCCESS)
-    return makeError(ErrorCode::Backend, MessageId::GlfwWindow,
-                     "glfwCreateWindowSurface failed (VkResult " + std::to_string(int(result)) +
-                         "): " + glfwDescription());
+    return makeError(
+        ErrorCode::Backend, MessageId::GlfwWindow,
+        "glfwCreateWindowSurface failed (VkResult " + std::to_string(int(result)) + ")" + glfwDescription());
   return surface;
 }
 

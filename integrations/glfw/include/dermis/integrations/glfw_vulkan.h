@@ -14,7 +14,7 @@ namespace dermis::glfw {
 
 // The instance extensions GLFW needs for window surfaces on this platform (VK_KHR_surface and, under X11,
 // VK_KHR_xlib_surface or VK_KHR_xcb_surface). Call after Window::create (GLFW is initialised then).
-// Errors: DeviceNoVulkanDevice when GLFW finds no Vulkan loader or no loader offers surfaces.
+// Errors: DeviceNoVulkanDevice when GLFW finds no Vulkan loader, or no driver offers surfaces.
 Result<std::vector<std::string>> requiredVulkanInstanceExtensions();
 
 // glfwCreateWindowSurface on `window`, which must have been created with WindowApi::None, for an instance
