@@ -24,11 +24,14 @@ TEST(ViewOptions, DefaultsShowTheDefaultHeadInA720pWindowUntilClosed) {
   EXPECT_TRUE(options->screenshot.empty());
   EXPECT_EQ(options->view, ViewMode::Final);
   EXPECT_FALSE(options->flipUv);
+  EXPECT_EQ(options->backend, Backend::Gl);
+  EXPECT_FALSE(options->validate);
 }
 
 TEST(ViewOptions, ParsesEveryOption) {
   auto options = parse({"head.glb", "--flip-uv", "--material", "head.dermis.json", "--level", "0", "--size",
-                        "640x360", "--frames", "5", "--screenshot", "out.png", "--view", "shadow-map"});
+                        "640x360", "--frames", "5", "--screenshot", "out.png", "--view", "shadow-map",
+                        "--backend", "vulkan", "--validate"});
   ASSERT_TRUE(options.ok()) << options.error().describe();
   EXPECT_EQ(options->scene, "head.glb");
   EXPECT_TRUE(options->flipUv);
@@ -39,6 +42,14 @@ TEST(ViewOptions, ParsesEveryOption) {
   EXPECT_EQ(options->frames, 5u);
   EXPECT_EQ(options->screenshot, "out.png");
   EXPECT_EQ(options->view, ViewMode::ShadowMap);
+  EXPECT_EQ(options->backend, Backend::Vulkan);
+  EXPECT_TRUE(options->validate);
+}
+
+TEST(ViewOptions, BackendGlIsTheDefaultNamedOrNot) {
+  auto options = parse({"--backend", "gl"});
+  ASSERT_TRUE(options.ok()) << options.error().describe();
+  EXPECT_EQ(options->backend, Backend::Gl);
 }
 
 TEST(ViewOptions, AcceptsEveryViewName) {
@@ -67,6 +78,9 @@ TEST(ViewOptions, RejectsBadValuesNamingThem) {
       {{"--bogus"}, "'--bogus'"},
       {{"a.glb", "b.glb"}, "'b.glb'"},
       {{"--material", "m.json"}, "--material"},
+      {{"--backend", "metal"}, "'metal'"},
+      {{"--backend"}, "--backend needs a value"},
+      {{"--validate"}, "--validate applies to --backend vulkan"},
   };
   for (const Case& c : cases) {
     auto options = parse(c.args);
