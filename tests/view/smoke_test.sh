@@ -18,7 +18,20 @@ for tool in xvfb-run xauth; do
     exit 77
   fi
 done
-rm -f "$out"
-# -a picks a free display number, so parallel runs do not collide.
-xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" "$@" --frames 5 --size 640x360 --screenshot "$out"
+log=${out%.png}.log
+rm -f "$out" "$log"
+# -a picks a free display number, so parallel runs do not collide. stderr is kept: a validation message
+# printed while the viewer shuts down (leaked objects at vkDestroyDevice) cannot change its exit status.
+status=0
+xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" "$@" --frames 5 --size 640x360 --screenshot "$out" \
+  2>"$log" || status=$?
+cat "$log" >&2
+if [[ $status -ne 0 ]]; then
+  echo "FAIL: the viewer exited with status $status"
+  exit 1
+fi
+if grep -q "validation:" "$log"; then
+  echo "FAIL: validation messages (above)"
+  exit 1
+fi
 "$checker" "$out" 640 360 "${reference[@]}"

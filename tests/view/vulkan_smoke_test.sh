@@ -16,7 +16,12 @@ rm -f "$debug_gl" "$debug_vk"
 xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" --view shadow-map --frames 2 --size 640x360 \
   --screenshot "$debug_gl"
 xvfb-run -a -s "-screen 0 1280x720x24" "$viewer" --backend vulkan --validate --view shadow-map --frames 2 \
-  --size 640x360 --screenshot "$debug_vk"
+  --size 640x360 --screenshot "$debug_vk" 2>"$debug_vk.log" || { cat "$debug_vk.log" >&2; exit 1; }
+cat "$debug_vk.log" >&2
+if grep -q "validation:" "$debug_vk.log"; then
+  echo "FAIL: validation messages (above)"
+  exit 1
+fi
 "$checker" "$debug_vk" 640 360 "$debug_gl" --no-head
 
 set +e
