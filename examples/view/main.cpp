@@ -1,5 +1,6 @@
-// dermis-view: an interactive viewer of skin-shaded characters on GLFW and the GL backend. Without a file it
-// shows the embedded default head; with --frames and --screenshot it runs unattended (the smoke test does).
+// dermis-view: an interactive viewer of skin-shaded characters on GLFW, through the GL or the Vulkan backend
+// (--backend). Without a file it shows the embedded default head; with --frames and --screenshot it runs
+// unattended (the view tests do).
 #include <cstdio>
 #include <string>
 #include <vector>

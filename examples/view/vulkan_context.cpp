@@ -80,10 +80,13 @@ Result<std::unique_ptr<VulkanContext>> VulkanContext::create(const glfw::Window&
     instanceInfo.ppEnabledLayerNames = &kValidationLayer;
   }
   const VkResult created = vkCreateInstance(&instanceInfo, nullptr, &context->instance);
-  if (created == VK_ERROR_INCOMPATIBLE_DRIVER || created == VK_ERROR_EXTENSION_NOT_PRESENT)
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER || created == VK_ERROR_EXTENSION_NOT_PRESENT) {
+    std::string names;
+    for (const char* name : extensions) names += std::string(names.empty() ? "" : ", ") + name;
     return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceNoVulkanDevice,
-                     "no Vulkan driver offers window surfaces here (vkCreateInstance: VkResult " +
-                         std::to_string(int(created)) + ")");
+                     "no Vulkan 1.3 driver with the instance extensions " + names +
+                         " (vkCreateInstance: VkResult " + std::to_string(int(created)) + ")");
+  }
   VIEW_VK(created);
   if (validate) {
     VkDebugUtilsMessengerCreateInfoEXT messenger{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
