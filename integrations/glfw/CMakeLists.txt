@@ -6,7 +6,10 @@ target_include_directories(dermis_glfw PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT
 # glfw is public: hosts drive the window (events, buffer swaps) through Window::handle().
 target_link_libraries(dermis_glfw PUBLIC dermis::rhi_gl dermis::dermis glfw)
 if(DERMIS_WITH_VULKAN)
+  # Vulkan's headers only: GLFW loads the Vulkan loader itself, so nothing here links libvulkan, and the
+  # installed package (which has no Vulkan targets) needs no Vulkan dependency. Hosts including glfw_vulkan.h
+  # bring their own Vulkan headers, as they do for their own Vulkan code.
   target_sources(dermis_glfw PRIVATE src/glfw_vulkan.cpp)
-  target_link_libraries(dermis_glfw PUBLIC Vulkan::Vulkan)
+  target_link_libraries(dermis_glfw PRIVATE $<BUILD_INTERFACE:Vulkan::Vulkan>)
 endif()
 dermis_set_warnings(dermis_glfw)
