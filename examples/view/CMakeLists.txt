@@ -23,7 +23,7 @@ add_executable(dermis-view
 dermis_embed_shaders(dermis-view ROOT "${CMAKE_CURRENT_SOURCE_DIR}/shaders" NAMESPACE dermis::view::shaders
   SHADERS present.vert present.frag)
 if(DERMIS_WITH_VULKAN)
-  target_sources(dermis-view PRIVATE vulkan_backend.cpp vulkan_context.cpp)
+  target_sources(dermis-view PRIVATE vulkan_backend.cpp vulkan_context.cpp vulkan_swapchain.cpp)
   target_link_libraries(dermis-view PRIVATE dermis::vulkan_host)
 else()
   target_sources(dermis-view PRIVATE vulkan_unavailable.cpp)

@@ -18,6 +18,7 @@
 #include "ui_context.h"
 #include "view_backend.h"
 #include "vulkan_context.h"
+#include "vulkan_swapchain.h"
 
 namespace dermis::view {
 namespace {
@@ -94,11 +95,9 @@ class VulkanBackend final : public ViewBackend {
 
  private:
   VulkanBackend() = default;
-  Status chooseSurfaceFormat();
-  Status createPresenter();
+  // The render pass into swapchain images of `format`, the presenter pipeline, its samplers and pools.
+  Status createPresenter(VkFormat format);
   Status createFrames();
-  Status createSwapchain(uint32_t width, uint32_t height);
-  void destroySwapchainImages();
   Status waitIdle();
   // The slot's previous frame has finished (its fence was waited): Dermis's memory and the view go.
   void retire(FrameSlot& slot);
@@ -108,14 +107,12 @@ class VulkanBackend final : public ViewBackend {
   Status checkValidation() const;
   VkDevice vkDevice() const { return vk_->device; }
 
-  bool vsync_ = true;
   std::unique_ptr<glfw::Window> window_;
   std::unique_ptr<VulkanContext> vk_;
   std::unique_ptr<rhi::Device> dermis_;
   std::unique_ptr<UiContext> ui_;
   bool imguiVulkan_ = false;
 
-  VkSurfaceFormatKHR surfaceFormat_{};
   VkRenderPass renderPass_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
@@ -128,20 +125,11 @@ class VulkanBackend final : public ViewBackend {
   std::array<FrameSlot, kFramesInFlight> slots_{};
   uint64_t frameIndex_ = 0;
 
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
-  VkExtent2D extent_{};
-  VkExtent2D requested_{};    // the window size the swapchain was made for (the surface may pick extent_)
-  bool canReadBack_ = false;  // the swapchain's images allow TRANSFER_SRC
-  bool outOfDate_ = false;    // the last acquire or present asked for a new swapchain
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> imageViews_;
-  std::vector<VkFramebuffer> framebuffers_;
-  std::vector<VkSemaphore> rendered_;  // per swapchain image: the frame's submit is done, present may go
+  std::unique_ptr<VulkanSwapchain> swapchain_;
 };
 
 Result<std::unique_ptr<VulkanBackend>> VulkanBackend::create(const glfw::WindowDesc& desc, bool validate) {
   std::unique_ptr<VulkanBackend> backend(new VulkanBackend());
-  backend->vsync_ = desc.vsync;
   glfw::WindowDesc windowDesc = desc;
   windowDesc.api = glfw::WindowApi::None;
   DERMIS_ASSIGN_OR_RETURN(backend->window_, glfw::Window::create(windowDesc));
@@ -156,10 +144,12 @@ Result<std::unique_ptr<VulkanBackend>> VulkanBackend::create(const glfw::WindowD
   host.enabledFeatures = vk.enabledFeatures;
   host.debugUtils = vk.debugUtils;
   DERMIS_ASSIGN_OR_RETURN(backend->dermis_, rhi::vulkan::adoptDevice(host));
-  DERMIS_TRY(backend->chooseSurfaceFormat());
-  DERMIS_TRY(backend->createPresenter());
+  DERMIS_ASSIGN_OR_RETURN(const VkSurfaceFormatKHR format, VulkanSwapchain::chooseFormat(vk));
+  DERMIS_TRY(backend->createPresenter(format.format));
   DERMIS_TRY(backend->createFrames());
-  DERMIS_TRY(backend->createSwapchain(desc.width, desc.height));
+  backend->swapchain_ = std::make_unique<VulkanSwapchain>(vk, format, backend->renderPass_, desc.vsync);
+  DERMIS_TRY(backend->waitIdle());
+  DERMIS_TRY(backend->swapchain_->recreate(desc.width, desc.height));
   return backend;
 }
 
@@ -175,8 +165,7 @@ VulkanBackend::~VulkanBackend() {
     }
     if (imguiVulkan_) ImGui_ImplVulkan_Shutdown();
     ui_.reset();
-    destroySwapchainImages();
-    vkDestroySwapchainKHR(vkDevice(), swapchain_, nullptr);
+    swapchain_.reset();
     vkDestroyCommandPool(vkDevice(), commandPool_, nullptr);
     vkDestroyDescriptorPool(vkDevice(), imguiPool_, nullptr);
     vkDestroyDescriptorPool(vkDevice(), presenterPool_, nullptr);
@@ -194,27 +183,9 @@ VulkanBackend::~VulkanBackend() {
   window_.reset();
 }
 
-Status VulkanBackend::chooseSurfaceFormat() {
-  uint32_t count = 0;
-  vkGetPhysicalDeviceSurfaceFormatsKHR(vk_->physicalDevice, vk_->surface, &count, nullptr);
-  std::vector<VkSurfaceFormatKHR> formats(count);
-  VIEW_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(vk_->physicalDevice, vk_->surface, &count, formats.data()));
-  // UNORM, not sRGB: the presenter encodes sRGB itself (its shader is shared with GL, whose window may not be
-  // sRGB-capable), and Dear ImGui's colours are meant for a UNORM target.
-  for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
-    for (const VkSurfaceFormatKHR& format : formats)
-      if (format.format == wanted && format.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
-        surfaceFormat_ = format;
-        return okStatus();
-      }
-  return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceMissingFeature,
-                   "the window's surface offers no B8G8R8A8_UNORM or R8G8B8A8_UNORM format (" +
-                       std::to_string(count) + " formats offered)");
-}
-
-Status VulkanBackend::createPresenter() {
+Status VulkanBackend::createPresenter(VkFormat format) {
   VkAttachmentDescription colour{};
-  colour.format = surfaceFormat_.format;
+  colour.format = format;
   colour.samples = VK_SAMPLE_COUNT_1_BIT;
   colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -381,104 +352,8 @@ Status VulkanBackend::createFrames() {
   return okStatus();
 }
 
-void VulkanBackend::destroySwapchainImages() {
-  for (VkFramebuffer framebuffer : framebuffers_) vkDestroyFramebuffer(vkDevice(), framebuffer, nullptr);
-  for (VkImageView view : imageViews_) vkDestroyImageView(vkDevice(), view, nullptr);
-  for (VkSemaphore semaphore : rendered_) vkDestroySemaphore(vkDevice(), semaphore, nullptr);
-  framebuffers_.clear();
-  imageViews_.clear();
-  rendered_.clear();
-  images_.clear();
-}
-
 Status VulkanBackend::waitIdle() {
   VIEW_VK(vkQueueWaitIdle(vk_->queue));
-  return okStatus();
-}
-
-Status VulkanBackend::createSwapchain(uint32_t width, uint32_t height) {
-  // Nothing of the old swapchain may be in use: its images, views and framebuffers go.
-  DERMIS_TRY(waitIdle());
-  VkSurfaceCapabilitiesKHR caps;
-  VIEW_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(vk_->physicalDevice, vk_->surface, &caps));
-  VkExtent2D extent = caps.currentExtent;
-  if (extent.width == UINT32_MAX)  // the surface takes the swapchain's size
-    extent = {std::clamp(width, caps.minImageExtent.width, caps.maxImageExtent.width),
-              std::clamp(height, caps.minImageExtent.height, caps.maxImageExtent.height)};
-  uint32_t imageCount = std::max(caps.minImageCount + 1, kFramesInFlight);
-  if (caps.maxImageCount != 0) imageCount = std::min(imageCount, caps.maxImageCount);
-  uint32_t modeCount = 0;
-  vkGetPhysicalDeviceSurfacePresentModesKHR(vk_->physicalDevice, vk_->surface, &modeCount, nullptr);
-  std::vector<VkPresentModeKHR> modes(modeCount);
-  vkGetPhysicalDeviceSurfacePresentModesKHR(vk_->physicalDevice, vk_->surface, &modeCount, modes.data());
-  // FIFO (always there) waits for the display; batch runs (no vsync) go as fast as they can.
-  VkPresentModeKHR mode = VK_PRESENT_MODE_FIFO_KHR;
-  if (!vsync_)
-    for (VkPresentModeKHR fast : {VK_PRESENT_MODE_IMMEDIATE_KHR, VK_PRESENT_MODE_MAILBOX_KHR})
-      if (mode == VK_PRESENT_MODE_FIFO_KHR && std::find(modes.begin(), modes.end(), fast) != modes.end())
-        mode = fast;
-  canReadBack_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
-
-  VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
-  info.surface = vk_->surface;
-  info.minImageCount = imageCount;
-  info.imageFormat = surfaceFormat_.format;
-  info.imageColorSpace = surfaceFormat_.colorSpace;
-  info.imageExtent = extent;
-  info.imageArrayLayers = 1;
-  info.imageUsage =
-      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (canReadBack_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
-  info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  info.preTransform = caps.currentTransform;
-  info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-  if (!(caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR))
-    for (VkCompositeAlphaFlagBitsKHR alpha :
-         {VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR, VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR,
-          VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
-      if (caps.supportedCompositeAlpha & alpha) {
-        info.compositeAlpha = alpha;
-        break;
-      }
-  info.presentMode = mode;
-  info.clipped = VK_TRUE;
-  info.oldSwapchain = swapchain_;
-  VkSwapchainKHR created = VK_NULL_HANDLE;
-  VIEW_VK(vkCreateSwapchainKHR(vkDevice(), &info, nullptr, &created));
-  destroySwapchainImages();
-  vkDestroySwapchainKHR(vkDevice(), swapchain_, nullptr);
-  swapchain_ = created;
-  extent_ = extent;
-  requested_ = {width, height};
-  outOfDate_ = false;
-
-  uint32_t count = 0;
-  VIEW_VK(vkGetSwapchainImagesKHR(vkDevice(), swapchain_, &count, nullptr));
-  images_.resize(count);
-  VIEW_VK(vkGetSwapchainImagesKHR(vkDevice(), swapchain_, &count, images_.data()));
-  for (VkImage image : images_) {
-    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    viewInfo.image = image;
-    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    viewInfo.format = surfaceFormat_.format;
-    viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    VIEW_VK(vkCreateImageView(vkDevice(), &viewInfo, nullptr, &view));
-    imageViews_.push_back(view);
-    VkFramebufferCreateInfo framebufferInfo{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    framebufferInfo.renderPass = renderPass_;
-    framebufferInfo.attachmentCount = 1;
-    framebufferInfo.pAttachments = &view;
-    framebufferInfo.width = extent.width;
-    framebufferInfo.height = extent.height;
-    framebufferInfo.layers = 1;
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    VIEW_VK(vkCreateFramebuffer(vkDevice(), &framebufferInfo, nullptr, &framebuffer));
-    framebuffers_.push_back(framebuffer);
-    VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VkSemaphore semaphore = VK_NULL_HANDLE;
-    VIEW_VK(vkCreateSemaphore(vkDevice(), &semaphoreInfo, nullptr, &semaphore));
-    rendered_.push_back(semaphore);
-  }
   return okStatus();
 }
 
@@ -561,11 +436,12 @@ Status VulkanBackend::showTexture(FrameSlot& slot, const ShownTexture& shown, Vk
 }
 
 Status VulkanBackend::recordReadBack(FrameSlot& slot, VkImage image, VkCommandBuffer cb) {
-  if (!canReadBack_)
+  if (!swapchain_->canReadBack())
     return makeError(ErrorCode::Unsupported, rhi::MessageId::DeviceMissingFeature,
                      "the window's swapchain images cannot be copied from (no TRANSFER_SRC usage): no "
                      "screenshots on this surface");
-  const VkDeviceSize bytes = VkDeviceSize(extent_.width) * extent_.height * 4;
+  const VkExtent2D extent = swapchain_->extent();
+  const VkDeviceSize bytes = VkDeviceSize(extent.width) * extent.height * 4;
   if (slot.readBackSize < bytes) {
     vkDestroyBuffer(vkDevice(), slot.readBack, nullptr);
     vkFreeMemory(vkDevice(), slot.readBackMemory, nullptr);
@@ -621,7 +497,7 @@ Status VulkanBackend::recordReadBack(FrameSlot& slot, VkImage image, VkCommandBu
   vkCmdPipelineBarrier2(cb, &dependency);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {extent_.width, extent_.height, 1};
+  region.imageExtent = {extent.width, extent.height, 1};
   vkCmdCopyImageToBuffer(cb, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, slot.readBack, 1, &region);
   VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
@@ -636,13 +512,13 @@ Status VulkanBackend::recordReadBack(FrameSlot& slot, VkImage image, VkCommandBu
 }
 
 std::vector<uint8_t> VulkanBackend::readPixels(const FrameSlot& slot) const {
-  const uint32_t width = extent_.width, height = extent_.height;
+  const uint32_t width = swapchain_->extent().width, height = swapchain_->extent().height;
   std::vector<uint8_t> pixels(size_t(width) * height * 4);
   void* mapped = nullptr;
   if (vkMapMemory(vkDevice(), slot.readBackMemory, 0, VK_WHOLE_SIZE, 0, &mapped) != VK_SUCCESS) return {};
   const auto* bytes = static_cast<const uint8_t*>(mapped);
   // The swapchain's row 0 is the top; screenshots take RGBA with the bottom row first, as GL reads.
-  const bool bgra = surfaceFormat_.format == VK_FORMAT_B8G8R8A8_UNORM;
+  const bool bgra = swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM;
   for (uint32_t y = 0; y < height; ++y) {
     const uint8_t* src = bytes + size_t(height - 1 - y) * width * 4;
     uint8_t* dst = pixels.data() + size_t(y) * width * 4;
@@ -671,18 +547,22 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
   FrameSlot& slot = slots_[frameIndex_ % kFramesInFlight];
   VIEW_VK(vkWaitForFences(vkDevice(), 1, &slot.fence, VK_TRUE, UINT64_MAX));
   retire(slot);
-  if (outOfDate_ || requested_.width != request.width || requested_.height != request.height)
-    DERMIS_TRY(createSwapchain(request.width, request.height));
+  if (swapchain_->needsRecreate(request.width, request.height)) {
+    // Nothing of the old swapchain may be in use: its images, views and framebuffers go.
+    DERMIS_TRY(waitIdle());
+    DERMIS_TRY(swapchain_->recreate(request.width, request.height));
+  }
   uint32_t imageIndex = 0;
-  VkResult acquired =
-      vkAcquireNextImageKHR(vkDevice(), swapchain_, UINT64_MAX, slot.acquired, VK_NULL_HANDLE, &imageIndex);
+  VkResult acquired = vkAcquireNextImageKHR(vkDevice(), swapchain_->handle(), UINT64_MAX, slot.acquired,
+                                            VK_NULL_HANDLE, &imageIndex);
   if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {  // resized between the size query and the acquire
-    DERMIS_TRY(createSwapchain(request.width, request.height));
-    acquired =
-        vkAcquireNextImageKHR(vkDevice(), swapchain_, UINT64_MAX, slot.acquired, VK_NULL_HANDLE, &imageIndex);
+    DERMIS_TRY(waitIdle());
+    DERMIS_TRY(swapchain_->recreate(request.width, request.height));
+    acquired = vkAcquireNextImageKHR(vkDevice(), swapchain_->handle(), UINT64_MAX, slot.acquired,
+                                     VK_NULL_HANDLE, &imageIndex);
   }
   if (acquired == VK_SUBOPTIMAL_KHR)
-    outOfDate_ = true;  // this image still presents; the next frame gets a new swapchain
+    swapchain_->markOutOfDate();  // this image still presents; the next frame gets a new swapchain
   else if (acquired != VK_SUCCESS)
     return vulkanError("vkAcquireNextImageKHR", acquired);
 
@@ -701,19 +581,20 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
   clear.color = kBackground;
   VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   pass.renderPass = renderPass_;
-  pass.framebuffer = framebuffers_[imageIndex];
-  pass.renderArea = {{0, 0}, extent_};
+  pass.framebuffer = swapchain_->framebuffer(imageIndex);
+  const VkExtent2D extent = swapchain_->extent();
+  pass.renderArea = {{0, 0}, extent};
   pass.clearValueCount = 1;
   pass.pClearValues = &clear;
   vkCmdBeginRenderPass(cb, &pass, VK_SUBPASS_CONTENTS_INLINE);
   if (slot.shownView && shown.width && shown.height) {
     // The largest rectangle of the texture's aspect ratio that fits the window, centred, as on GL.
     const float fit =
-        std::min(float(extent_.width) / float(shown.width), float(extent_.height) / float(shown.height));
+        std::min(float(extent.width) / float(shown.width), float(extent.height) / float(shown.height));
     const float width = std::floor(float(shown.width) * fit + 0.5f);
     const float height = std::floor(float(shown.height) * fit + 0.5f);
-    VkViewport viewport{std::floor((float(extent_.width) - width) / 2.0f),
-                        std::floor((float(extent_.height) - height) / 2.0f),
+    VkViewport viewport{std::floor((float(extent.width) - width) / 2.0f),
+                        std::floor((float(extent.height) - height) / 2.0f),
                         width,
                         height,
                         0.0f,
@@ -724,7 +605,7 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
       viewport.y += viewport.height;
       viewport.height = -viewport.height;
     }
-    const VkRect2D scissor{{0, 0}, extent_};
+    const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cb, 0, 1, &viewport);
     vkCmdSetScissor(cb, 0, 1, &scissor);
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
@@ -736,7 +617,7 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
   }
   ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cb);
   vkCmdEndRenderPass(cb);
-  if (request.readBack) DERMIS_TRY(recordReadBack(slot, images_[imageIndex], cb));
+  if (request.readBack) DERMIS_TRY(recordReadBack(slot, swapchain_->image(imageIndex), cb));
   VIEW_VK(vkEndCommandBuffer(cb));
 
   const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -747,20 +628,22 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &cb;
   submit.signalSemaphoreCount = 1;
-  submit.pSignalSemaphores = &rendered_[imageIndex];
+  const VkSemaphore rendered = swapchain_->rendered(imageIndex);
+  submit.pSignalSemaphores = &rendered;
   // Reset only now: a frame that failed to record leaves the fence signalled, so nothing waits on it forever.
   VIEW_VK(vkResetFences(vkDevice(), 1, &slot.fence));
   VIEW_VK(vkQueueSubmit(vk_->queue, 1, &submit, slot.fence));
   ++frameIndex_;
   VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   present.waitSemaphoreCount = 1;
-  present.pWaitSemaphores = &rendered_[imageIndex];
+  present.pWaitSemaphores = &rendered;
   present.swapchainCount = 1;
-  present.pSwapchains = &swapchain_;
+  const VkSwapchainKHR swapchain = swapchain_->handle();
+  present.pSwapchains = &swapchain;
   present.pImageIndices = &imageIndex;
   const VkResult presented = vkQueuePresentKHR(vk_->queue, &present);
   if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
-    outOfDate_ = true;
+    swapchain_->markOutOfDate();
   else if (presented != VK_SUCCESS)
     return vulkanError("vkQueuePresentKHR", presented);
 
@@ -768,10 +651,10 @@ Result<std::vector<uint8_t>> VulkanBackend::drawFrame(const FrameRequest& reques
   if (request.readBack) {
     // Screenshots wait for their frame; the viewer takes them rarely.
     VIEW_VK(vkWaitForFences(vkDevice(), 1, &slot.fence, VK_TRUE, UINT64_MAX));
-    if (extent_.width != request.width || extent_.height != request.height)
+    if (extent.width != request.width || extent.height != request.height)
       return makeError(ErrorCode::Backend, rhi::MessageId::DeviceBackendError,
-                       "the swapchain is " + std::to_string(extent_.width) + "x" +
-                           std::to_string(extent_.height) + ", the window " + std::to_string(request.width) +
+                       "the swapchain is " + std::to_string(extent.width) + "x" +
+                           std::to_string(extent.height) + ", the window " + std::to_string(request.width) +
                            "x" + std::to_string(request.height));
     pixels = readPixels(slot);
   }
