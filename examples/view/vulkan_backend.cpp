@@ -4,8 +4,6 @@
 // chosen texture and Dear ImGui's panel into the swapchain image in its own render pass, submits and
 // presents. Two frames are in flight: a frame slot's fence is waited before the slot is reused, and only then
 // is Dermis told (vulkan_host::release) that the transient memory of that slot's frame may be reused.
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_vulkan.h>
 
