@@ -5,7 +5,8 @@
 // separable ones), checking every stage's output against its input:
 //   - every texel of every stage finite;
 //   - dilation keeps every chart texel bit for bit;
-//   - a sub-texel separable kernel leaves the light as dilation gave it, up to the half-float store;
+//   - a sub-texel kernel leaves the light as dilation gave it, up to the half-float store (the Poisson disc,
+//     which still blurs over its ~1e-5-texel radius, up to a 4e-6 absolute floor besides);
 //   - the blur is a weighted mean of covered texels with weights renormalised per texel (blur.glsl), so every
 //     blurred texel lies within [min, max] of the covered input, per channel, up to the half-float store (one
 //     step, 2^-10 relative: llvmpipe's and lavapipe's imageStore truncates);
@@ -134,11 +135,16 @@ TEST_P(Blur, RadiusZeroSubTexelAndWiderThanTheCharacterStayBoundedAndConserveEne
             for (int k = 0; k < 4; ++k) dilationChanged += d[k] != l[k];
             for (int k = 0; k < 3; ++k) chartLight[k] += l[k], chartBlurred[k] += b[k];
           }
-          // Only the separable kernels copy a texel whose Gaussian is sub-texel; the Poisson disc has no such
-          // rule (on llvmpipe and lavapipe alike 215 chart values of the default head moved by more than
-          // 2^-10, cause not yet traced) and is held to the bounds below.
-          if (c.subTexel && run.kernel != BlurKernel::PoissonDisc && d[3] > 0.0f) {
-            for (int k = 0; k < 3; ++k) subTexelChanged += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f;
+          // The separable kernels copy a texel whose Gaussian is sub-texel. The Poisson disc has no such
+          // rule: it really blurs over its radius, here ~1e-5 texel, so a texel whose light is exactly 0
+          // (shadowed, facing away) beside lit ones picks up ~1e-5 of the difference through the bilinear
+          // taps — up to 1.3e-6 on the default head (215 such values on llvmpipe and lavapipe alike, every
+          // one of them a 0). Hence an absolute floor of 4e-6 (3x that) for the disc, none for the separable
+          // kernels.
+          if (c.subTexel && d[3] > 0.0f) {
+            const float floor = run.kernel == BlurKernel::PoissonDisc ? 4e-6f : 0.0f;
+            for (int k = 0; k < 3; ++k)
+              subTexelChanged += std::abs(b[k] - d[k]) > std::abs(d[k]) / 1024.0f + floor;
           }
           if (!(d[3] > 0.0f)) continue;
           for (int k = 0; k < 3; ++k)
