@@ -3,7 +3,6 @@
 add_library(dermis_rhi_gl STATIC
   src/barriers.cpp
   src/buffers.cpp
-  src/command_list.cpp
   src/debug_output.cpp
   src/device.cpp
   src/execute.cpp
@@ -23,5 +22,5 @@ add_library(dermis::rhi_gl ALIAS dermis_rhi_gl)
 target_include_directories(dermis_rhi_gl
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(dermis_rhi_gl PUBLIC dermis::rhi PRIVATE dermis::glad)
+target_link_libraries(dermis_rhi_gl PUBLIC dermis::rhi PRIVATE dermis::rhi_common dermis::glad)
 dermis_set_warnings(dermis_rhi_gl)

@@ -3,7 +3,6 @@
 add_library(dermis_rhi_vulkan STATIC
   src/barriers.cpp
   src/buffers.cpp
-  src/command_list.cpp
   src/debug_utils.cpp
   src/device.cpp
   src/execute.cpp
@@ -20,5 +19,5 @@ add_library(dermis::rhi_vulkan ALIAS dermis_rhi_vulkan)
 target_include_directories(dermis_rhi_vulkan
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(dermis_rhi_vulkan PUBLIC dermis::rhi Vulkan::Vulkan)
+target_link_libraries(dermis_rhi_vulkan PUBLIC dermis::rhi Vulkan::Vulkan PRIVATE dermis::rhi_common)
 dermis_set_warnings(dermis_rhi_vulkan)

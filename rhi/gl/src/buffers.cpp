@@ -1,35 +1,16 @@
 // Buffers: immutable storage (glNamedBufferStorage) that stays writable through glNamedBufferSubData.
 #include <string>
 
+#include "dermis/rhi/common/description_checks.h"
 #include "gl_device_impl.h"
 #include "gl_util.h"
 
 namespace dermis::rhi::gl {
-namespace {
-
-Status checkRange(const GlBuffer& buffer, uint64_t offset, uint64_t size, const char* call) {
-  if (offset <= buffer.desc.size && size <= buffer.desc.size - offset) return okStatus();
-  return makeError(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
-                   std::string(call) + " " + describe("buffer", buffer.desc.debugName) + ": bytes [" +
-                       std::to_string(offset) + ", " + std::to_string(offset + size) + ") are outside its " +
-                       std::to_string(buffer.desc.size) + " bytes");
-}
-
-}  // namespace
 
 Result<BufferHandle> GlDevice::createBuffer(const BufferDesc& desc, std::span<const std::byte> initialData) {
   DERMIS_TRY(checkLost());
+  DERMIS_TRY(common::checkBufferDesc(desc, initialData));
   const std::string name = describe("buffer", desc.debugName);
-  if (desc.size == 0)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferZeroSize,
-                     "createBuffer " + name + ": size is 0");
-  if (desc.usage == BufferUsage::None)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferNoUsage,
-                     "createBuffer " + name + ": no usage");
-  if (!initialData.empty() && initialData.size() != desc.size)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferInitialDataSize,
-                     "createBuffer " + name + ": initial data has " + std::to_string(initialData.size()) +
-                         " bytes, the buffer " + std::to_string(desc.size));
 
   GlBuffer buffer{0, desc, {}};
   gl_.CreateBuffers(1, &buffer.name);
@@ -57,7 +38,7 @@ void GlDevice::destroy(BufferHandle handle) {
 Status GlDevice::writeBuffer(BufferHandle handle, uint64_t offset, std::span<const std::byte> data) {
   DERMIS_TRY(checkLost());
   DERMIS_ASSIGN_OR_RETURN(GlBuffer * buffer, findObject(*this, handle, "buffer", "writeBuffer"));
-  DERMIS_TRY(checkRange(*buffer, offset, data.size(), "writeBuffer"));
+  DERMIS_TRY(common::checkBufferRange(buffer->desc, offset, data.size(), "writeBuffer"));
   if (!data.empty())
     gl_.NamedBufferSubData(buffer->name, GLintptr(offset), GLsizeiptr(data.size()), data.data());
   return okStatus();
@@ -70,7 +51,7 @@ Status GlDevice::readBuffer(BufferHandle handle, uint64_t offset, std::span<std:
     return makeError(
         ErrorCode::InvalidUsage, MessageId::BufferNotReadable,
         "readBuffer " + describe("buffer", buffer->desc.debugName) + ": created without Readback usage");
-  DERMIS_TRY(checkRange(*buffer, offset, out.size(), "readBuffer"));
+  DERMIS_TRY(common::checkBufferRange(buffer->desc, offset, out.size(), "readBuffer"));
   // Makes shader writes visible to this read when the list recorded no transition to CopySrc after them.
   if (const GLbitfield bits =
           buffer->writes.transition(ResourceState::CopySrc, bufferBarrierBits(ResourceState::CopySrc)))

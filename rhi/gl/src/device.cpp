@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <string>
 
+#include "command_list.h"
 #include "gl_device_impl.h"
 #include "loader.h"
 
@@ -129,6 +130,11 @@ void GlDevice::reportStale(const char* kind, bool wasIssued) const {
       std::string("destroy: ") + kind +
           (wasIssued ? " handle was already destroyed" : " handle was not created by this device") +
           "; nothing done");
+}
+
+Result<std::unique_ptr<CommandList>> GlDevice::createCommandList() {
+  DERMIS_TRY(checkLost());
+  return std::unique_ptr<CommandList>(std::make_unique<GlCommandList>(*this));
 }
 
 Status GlDevice::waitIdle() {

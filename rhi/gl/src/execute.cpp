@@ -377,17 +377,6 @@ class Executor {
   uint64_t indexOffset_ = 0;
 };
 
-// Resources may be destroyed between recording and submit; nothing runs if any of them was.
-template <class HandleT>
-Status checkLive(GlDevice& device, const std::vector<HandleT>& handles, const char* kind) {
-  for (HandleT handle : handles)
-    if (!device.object(handle))
-      return makeError(
-          ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
-          std::string("submit: a ") + kind + " the list uses was destroyed after it was recorded");
-  return okStatus();
-}
-
 }  // namespace
 
 Status GlDevice::submit(CommandList& list) {
@@ -397,14 +386,7 @@ Status GlDevice::submit(CommandList& list) {
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                      "submit: the command list was created by another device");
   DERMIS_TRY(glList->seal());
-  const RecordedList& recorded = glList->recorded();
-  DERMIS_TRY(checkLive(*this, recorded.buffers, "buffer"));
-  DERMIS_TRY(checkLive(*this, recorded.textures, "texture"));
-  DERMIS_TRY(checkLive(*this, recorded.samplers, "sampler"));
-  DERMIS_TRY(checkLive(*this, recorded.pipelines, "pipeline"));
-  DERMIS_TRY(checkLive(*this, recorded.queryPools, "timestamp pool"));
-
-  const Status status = Executor(*this, recorded).run();
+  const Status status = Executor(*this, glList->recorded()).run();
   // A reset outranks whatever else went wrong: nothing else is worth reporting on a lost device.
   DERMIS_TRY(checkReset());
   return status;

@@ -13,6 +13,8 @@
 
 #include "barriers.h"
 #include "debug_output.h"
+#include "dermis/rhi/common/command_recorder.h"
+#include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/detail/handle_pool.h"
 #include "dermis/rhi/gl/gl_device.h"
 #include "framebuffers.h"
@@ -21,25 +23,7 @@
 namespace dermis::rhi::gl {
 
 // What the context can do, queried once so recording validates without touching GL.
-struct Limits {
-  uint32_t maxTextureSize = 0;
-  uint32_t maxDrawBuffers = 0;
-  uint32_t maxVertexAttribs = 0;
-  uint32_t maxVertexBindings = 0;
-  uint32_t maxVertexStride = 0;
-  uint32_t maxVertexOffset = 0;
-  uint32_t maxTextureUnits = 0;
-  uint32_t maxImageUnits = 0;
-  uint32_t maxUniformBindings = 0;
-  uint32_t maxStorageBindings = 0;
-  uint32_t uniformAlignment = 0;
-  uint32_t storageAlignment = 0;
-  uint32_t maxComputeInvocations = 0;
-  std::array<uint32_t, 3> maxComputeGroups{};
-  float maxAnisotropy = 0.0f;  // 0 without EXT/ARB_texture_filter_anisotropic
-  uint32_t maxDebugMessageLength = 0;
-  uint32_t maxDebugGroupDepth = 0;
-};
+using Limits = common::DeviceLimits;
 
 // Resources remember their description for validation, and the executor tracks their shader writes to pick
 // memory barriers when another kind of use follows.
@@ -66,24 +50,19 @@ struct GlShader {
   std::string debugName;
 };
 
-struct GlPipeline {
-  bool compute = false;
+struct GlPipeline : common::PipelineInterface {
   GLuint program = 0;
   GLuint vao = 0;  // graphics only: attribute formats; buffers are attached at draw time
   GLenum topology = GL_TRIANGLES;
   RasterState raster;
   DepthState depth;
   BlendMode blend = BlendMode::Opaque;
-  std::vector<VertexBufferLayout> vertexBuffers;
-  std::vector<Format> colorFormats;
-  Format depthFormat = Format::Undefined;
-  std::vector<BindingSlot> bindings;
-  std::string debugName;
 };
 
 struct GlQueryPool {
   std::vector<GLuint> queries;
   std::vector<uint8_t> written;  // set when a submitted list wrote the query
+  uint32_t size() const { return uint32_t(queries.size()); }
 };
 
 class GlDevice final : public Device {
@@ -126,6 +105,13 @@ class GlDevice final : public Device {
   void setLogCallback(LogCallback callback) override { log_ = std::move(callback); }
 
   // -- backend internals --
+  static constexpr common::LimitNames kLimitNames{"context",
+                                                  "GL_MAX_TEXTURE_SIZE",
+                                                  "GL_MAX_VERTEX_ATTRIBS",
+                                                  "GL_MAX_VERTEX_ATTRIB_STRIDE",
+                                                  "GL_MAX_COMPUTE_WORK_GROUP_COUNT",
+                                                  "the context's stack",
+                                                  "the context's debug group stack"};
   const GladGLContext& gl() const { return gl_; }
   const Limits& limits() const { return limits_; }
   uint32_t debugErrors() const { return debug_.errorCount(); }
@@ -173,13 +159,6 @@ class GlDevice final : public Device {
   UniformRing uniformRing_;
 };
 
-// The live object behind a handle, or HandleNull/HandleStale naming the call and the kind of object.
-template <class HandleT>
-auto findObject(GlDevice& device, HandleT handle, const char* kind, std::string_view call)
-    -> Result<decltype(device.object(handle))> {
-  if (auto* object = device.object(handle)) return object;
-  return makeError(ErrorCode::InvalidHandle, handle.isNull() ? MessageId::HandleNull : MessageId::HandleStale,
-                   std::string(call) + ": " + (handle.isNull() ? "null " : "stale ") + kind + " handle");
-}
+using common::findObject;
 
 }  // namespace dermis::rhi::gl

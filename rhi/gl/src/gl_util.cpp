@@ -58,13 +58,6 @@ void labelObject(const GladGLContext& gl, GLenum identifier, GLuint name, const 
   gl.ObjectLabel(identifier, name, length, label.data());
 }
 
-std::string describe(std::string_view kind, const std::string& debugName) {
-  std::string text(kind);
-  if (debugName.empty()) return text + " (unnamed)";
-  text.append(" '").append(debugName).append("'");
-  return text;
-}
-
 PixelStoreScope::PixelStoreScope(const GladGLContext& gl, Direction direction) : gl_(gl) {
   const bool pack = direction == Direction::Pack;
   // Alignment first: it is the one parameter set to 1; every other one goes to 0 (GL_FALSE for the two

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
 
@@ -26,8 +27,7 @@ void labelObject(const GladGLContext& gl, GLenum identifier, GLuint name, const 
 // Shared by sampler comparison and the depth test.
 GLenum compareFunc(CompareOp op);
 
-// "texture 'albedo'", or "texture (unnamed)".
-std::string describe(std::string_view kind, const std::string& debugName);
+using common::describe;
 
 // Sets tightly packed rows (alignment 1, no row length, image height or skips, native byte order, no
 // compressed block sizes) and no pixel buffer for transfers in one direction, restoring the host's values on

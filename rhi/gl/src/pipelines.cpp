@@ -4,59 +4,12 @@
 #include <initializer_list>
 #include <string>
 
+#include "dermis/rhi/common/description_checks.h"
 #include "gl_device_impl.h"
 #include "gl_util.h"
 
 namespace dermis::rhi::gl {
 namespace {
-
-Error invalid(const std::string& name, const std::string& problem) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::PipelineInvalid, name + ": " + problem);
-}
-
-uint32_t bindingLimit(const Limits& limits, BindingType type) {
-  switch (type) {
-    case BindingType::UniformBuffer:
-      return limits.maxUniformBindings;
-    case BindingType::StorageBuffer:
-      return limits.maxStorageBindings;
-    case BindingType::SampledTexture:
-      return limits.maxTextureUnits;
-    case BindingType::StorageTexture:
-      return limits.maxImageUnits;
-  }
-  return 0;
-}
-
-// Binding numbers are the shaders' `layout(binding = N)`; each type maps onto its own GL binding points
-// (texture units, image units, uniform and storage buffer bindings), which must exist.
-Status checkBindings(const std::vector<BindingSlot>& bindings, const Limits& limits,
-                     const std::string& name) {
-  for (size_t i = 0; i < bindings.size(); ++i) {
-    const BindingSlot& slot = bindings[i];
-    for (size_t j = 0; j < i; ++j)
-      if (bindings[j].binding == slot.binding)
-        return makeError(ErrorCode::InvalidArgument, MessageId::PipelineBindingConflict,
-                         name + ": binding " + std::to_string(slot.binding) + " is declared twice (" +
-                             bindingTypeName(bindings[j].type) + " and " + bindingTypeName(slot.type) + ")");
-    const uint32_t limit = bindingLimit(limits, slot.type);
-    if (slot.binding >= limit)
-      return invalid(name, std::string(bindingTypeName(slot.type)) + " binding " +
-                               std::to_string(slot.binding) + " is beyond the context's " +
-                               std::to_string(limit) + " binding points");
-  }
-  return okStatus();
-}
-
-Result<const GlShader*> stageShader(GlDevice& device, ShaderHandle handle, ShaderStage stage,
-                                    const char* slot, const std::string& name) {
-  DERMIS_ASSIGN_OR_RETURN(const GlShader* shader, findObject(device, handle, "shader", name + " " + slot));
-  if (shader->stage != stage)
-    return makeError(ErrorCode::InvalidArgument, MessageId::ShaderWrongStage,
-                     name + ": " + slot + " is " + shaderStageName(shader->stage) + " shader " +
-                         shader->debugName + ", expected a " + shaderStageName(stage) + " shader");
-  return shader;
-}
 
 GLenum topology(Topology t) {
   switch (t) {
@@ -68,47 +21,6 @@ GLenum topology(Topology t) {
       return GL_POINTS;
   }
   return GL_TRIANGLES;
-}
-
-Status checkVertexInput(const GraphicsPipelineDesc& desc, const Limits& limits, const std::string& name) {
-  if (desc.vertexBuffers.size() > limits.maxVertexBindings)
-    return invalid(name, std::to_string(desc.vertexBuffers.size()) + " vertex buffers, the context has " +
-                             std::to_string(limits.maxVertexBindings) + " binding slots");
-  for (const VertexBufferLayout& layout : desc.vertexBuffers)
-    if (layout.stride > limits.maxVertexStride)
-      return invalid(
-          name, "vertex stride " + std::to_string(layout.stride) + " exceeds GL_MAX_VERTEX_ATTRIB_STRIDE");
-  for (size_t i = 0; i < desc.vertexAttributes.size(); ++i) {
-    const VertexAttribute& a = desc.vertexAttributes[i];
-    const std::string which = "vertex attribute at location " + std::to_string(a.location);
-    if (a.location >= limits.maxVertexAttribs)
-      return invalid(name, which + " is beyond GL_MAX_VERTEX_ATTRIBS");
-    if (a.bufferSlot >= desc.vertexBuffers.size())
-      return invalid(name, which + " reads buffer slot " + std::to_string(a.bufferSlot) + ", but only " +
-                               std::to_string(desc.vertexBuffers.size()) + " vertex buffers are declared");
-    if (a.offset > limits.maxVertexOffset)
-      return invalid(name,
-                     which + " has offset " + std::to_string(a.offset) + ", beyond the context's limit");
-    for (size_t j = 0; j < i; ++j)
-      if (desc.vertexAttributes[j].location == a.location) return invalid(name, which + " is declared twice");
-  }
-  return okStatus();
-}
-
-Status checkAttachmentFormats(const GraphicsPipelineDesc& desc, const Limits& limits,
-                              const std::string& name) {
-  if (desc.colorFormats.size() > limits.maxDrawBuffers)
-    return invalid(name, std::to_string(desc.colorFormats.size()) + " colour targets, the context draws to " +
-                             std::to_string(limits.maxDrawBuffers));
-  for (Format format : desc.colorFormats) {
-    const FormatInfo& info = formatInfo(format);
-    if (!info.canRender || info.isDepth)
-      return invalid(name, std::string("colour format ") + info.name + " cannot be rendered to");
-  }
-  if (desc.depthFormat != Format::Undefined && !formatInfo(desc.depthFormat).isDepth)
-    return invalid(name,
-                   std::string("depth format ") + formatName(desc.depthFormat) + " is not a depth format");
-  return okStatus();
 }
 
 // The vertex array keeps formats and binding-slot divisors; glVertexArrayVertexBuffer supplies buffers and
@@ -184,17 +96,18 @@ Result<GLuint> GlDevice::linkProgram(std::initializer_list<const GlShader*> shad
 Result<PipelineHandle> GlDevice::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
   DERMIS_TRY(checkLost());
   const std::string name = "createGraphicsPipeline " + describe("pipeline", desc.debugName);
-  DERMIS_ASSIGN_OR_RETURN(const GlShader* vertex,
-                          stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
+  DERMIS_ASSIGN_OR_RETURN(
+      const GlShader* vertex,
+      common::stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
   // A null fragment shader makes a depth-only pipeline (shadow maps).
   const GlShader* fragment = nullptr;
   if (!desc.fragmentShader.isNull()) {
-    DERMIS_ASSIGN_OR_RETURN(
-        fragment, stageShader(*this, desc.fragmentShader, ShaderStage::Fragment, "fragmentShader", name));
+    DERMIS_ASSIGN_OR_RETURN(fragment, common::stageShader(*this, desc.fragmentShader, ShaderStage::Fragment,
+                                                          "fragmentShader", name));
   }
-  DERMIS_TRY(checkBindings(desc.bindings, limits_, name));
-  DERMIS_TRY(checkVertexInput(desc, limits_, name));
-  DERMIS_TRY(checkAttachmentFormats(desc, limits_, name));
+  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
+  DERMIS_TRY(common::checkVertexInput(desc, limits_, kLimitNames, name));
+  DERMIS_TRY(common::checkAttachmentFormats(desc, limits_, kLimitNames, name));
   DERMIS_ASSIGN_OR_RETURN(const GLuint program, linkProgram({vertex, fragment}, desc.debugName));
 
   GlPipeline pipeline;
@@ -216,9 +129,10 @@ Result<PipelineHandle> GlDevice::createGraphicsPipeline(const GraphicsPipelineDe
 Result<PipelineHandle> GlDevice::createComputePipeline(const ComputePipelineDesc& desc) {
   DERMIS_TRY(checkLost());
   const std::string name = "createComputePipeline " + describe("pipeline", desc.debugName);
-  DERMIS_ASSIGN_OR_RETURN(const GlShader* compute, stageShader(*this, desc.computeShader,
-                                                               ShaderStage::Compute, "computeShader", name));
-  DERMIS_TRY(checkBindings(desc.bindings, limits_, name));
+  DERMIS_ASSIGN_OR_RETURN(
+      const GlShader* compute,
+      common::stageShader(*this, desc.computeShader, ShaderStage::Compute, "computeShader", name));
+  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
   DERMIS_ASSIGN_OR_RETURN(const GLuint program, linkProgram({compute}, desc.debugName));
   GlPipeline pipeline;
   pipeline.compute = true;

@@ -1,11 +1,10 @@
 // Textures: immutable 2D storage (glTextureStorage2D) with whole-level uploads, and host textures adopted
 // by importTexture (used like the device's own, never deleted).
-#include <algorithm>
 #include <array>
-#include <bit>
 #include <cstdio>
 #include <string>
 
+#include "dermis/rhi/common/description_checks.h"
 #include "formats.h"
 #include "gl_device_impl.h"
 #include "gl_util.h"
@@ -19,53 +18,13 @@ std::string hex(GLint value) {
   return text;
 }
 
-uint32_t fullMipChain(uint32_t width, uint32_t height) {
-  return uint32_t(std::bit_width(std::max(width, height)));
-}
-
-// Usage the format cannot serve. GL would accept some of these and fail later (an sRGB image unit, a BC5
-// framebuffer); the RHI rejects them at creation for every backend alike.
-const char* usageProblem(const FormatInfo& info, TextureUsage usage) {
-  if (hasFlag(usage, TextureUsage::Storage) && !info.canStorage) return "cannot be a storage image";
-  if (hasFlag(usage, TextureUsage::RenderTarget) && (!info.canRender || info.isDepth))
-    return "cannot be a colour render target";
-  if (hasFlag(usage, TextureUsage::DepthTarget) && !info.isDepth) return "cannot be a depth target";
-  return nullptr;
-}
-
 }  // namespace
 
 // The checks createTexture and importTexture share; `name` starts every message ("createTexture texture
 // 'a'").
 Status GlDevice::checkTextureDesc(const TextureDesc& desc, const std::string& name) const {
-  const FormatInfo& info = formatInfo(desc.format);
-  if (glFormat(desc.format).internalFormat == 0)
-    return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureUnsupportedFormat,
-                     name + ": format " + info.name + " cannot be stored");
-  if (desc.usage == TextureUsage::None)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureNoUsage, name + ": no usage");
-  const std::string size = std::to_string(desc.width) + "x" + std::to_string(desc.height);
-  if (desc.width == 0 || desc.height == 0)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureZeroSize,
-                     name + ": width and height must be > 0 (got " + size + ")");
-  if (desc.width > limits_.maxTextureSize || desc.height > limits_.maxTextureSize)
-    return makeError(
-        ErrorCode::InvalidArgument, MessageId::TextureTooLarge,
-        name + ": " + size + " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(limits_.maxTextureSize));
-  const uint32_t chain = fullMipChain(desc.width, desc.height);
-  if (desc.mipLevels == 0 || desc.mipLevels > chain)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureBadMip,
-                     name + ": " + std::to_string(desc.mipLevels) + " mip levels requested, a " + size +
-                         " texture has 1 to " + std::to_string(chain));
-  if (const char* problem = usageProblem(info, desc.usage))
-    return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureFormatUsage,
-                     name + ": format " + info.name + " " + problem);
-  if (info.isCompressed && (desc.width % info.blockSize || desc.height % info.blockSize))
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureBlockAlignment,
-                     name + ": " + info.name + " needs a size in whole " + std::to_string(info.blockSize) +
-                         "x" + std::to_string(info.blockSize) + " blocks (got " + size + ")");
-
-  return okStatus();
+  return common::checkTextureDesc(desc, glFormat(desc.format).internalFormat != 0, limits_, kLimitNames,
+                                  name);
 }
 
 Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {

@@ -3,19 +3,12 @@
 #include <cstring>
 #include <string>
 
+#include "dermis/rhi/common/description_checks.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"
 
 namespace dermis::rhi::vulkan {
 namespace {
-
-Status checkRange(const VulkanBuffer& buffer, uint64_t offset, uint64_t size, const char* call) {
-  if (offset <= buffer.desc.size && size <= buffer.desc.size - offset) return okStatus();
-  return makeError(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
-                   std::string(call) + " " + describe("buffer", buffer.desc.debugName) + ": bytes [" +
-                       std::to_string(offset) + ", " + std::to_string(offset + size) + ") are outside its " +
-                       std::to_string(buffer.desc.size) + " bytes");
-}
 
 VkBufferUsageFlags bufferUsage(BufferUsage usage) {
   // Every buffer can take writeBuffer uploads and be copied from.
@@ -32,17 +25,8 @@ VkBufferUsageFlags bufferUsage(BufferUsage usage) {
 Result<BufferHandle> VulkanDevice::createBuffer(const BufferDesc& desc,
                                                 std::span<const std::byte> initialData) {
   DERMIS_TRY(checkLost());
+  DERMIS_TRY(common::checkBufferDesc(desc, initialData));
   const std::string name = describe("buffer", desc.debugName);
-  if (desc.size == 0)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferZeroSize,
-                     "createBuffer " + name + ": size is 0");
-  if (desc.usage == BufferUsage::None)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferNoUsage,
-                     "createBuffer " + name + ": no usage");
-  if (!initialData.empty() && initialData.size() != desc.size)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferInitialDataSize,
-                     "createBuffer " + name + ": initial data has " + std::to_string(initialData.size()) +
-                         " bytes, the buffer " + std::to_string(desc.size));
 
   VulkanBuffer buffer;
   buffer.desc = desc;
@@ -100,7 +84,7 @@ void VulkanDevice::destroy(BufferHandle handle) {
 Status VulkanDevice::writeBuffer(BufferHandle handle, uint64_t offset, std::span<const std::byte> data) {
   DERMIS_TRY(checkLost());
   DERMIS_ASSIGN_OR_RETURN(VulkanBuffer * buffer, findObject(*this, handle, "buffer", "writeBuffer"));
-  DERMIS_TRY(checkRange(*buffer, offset, data.size(), "writeBuffer"));
+  DERMIS_TRY(common::checkBufferRange(buffer->desc, offset, data.size(), "writeBuffer"));
   if (data.empty()) return okStatus();
   const std::string name = "writeBuffer " + describe("buffer", buffer->desc.debugName);
   DERMIS_ASSIGN_OR_RETURN(HostBuffer staging,
@@ -122,7 +106,7 @@ Status VulkanDevice::readBuffer(BufferHandle handle, uint64_t offset, std::span<
     return makeError(
         ErrorCode::InvalidUsage, MessageId::BufferNotReadable,
         "readBuffer " + describe("buffer", buffer->desc.debugName) + ": created without Readback usage");
-  DERMIS_TRY(checkRange(*buffer, offset, out.size(), "readBuffer"));
+  DERMIS_TRY(common::checkBufferRange(buffer->desc, offset, out.size(), "readBuffer"));
   if (out.empty()) return okStatus();
   if (!buffer->coherent) {
     VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};

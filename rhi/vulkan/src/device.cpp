@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "barriers.h"
+#include "command_list.h"
 #include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"
@@ -259,6 +260,11 @@ void VulkanDevice::reportStale(const char* kind, bool wasIssued) const {
       std::string("destroy: ") + kind +
           (wasIssued ? " handle was already destroyed" : " handle was not created by this device") +
           "; nothing done");
+}
+
+Result<std::unique_ptr<CommandList>> VulkanDevice::createCommandList() {
+  DERMIS_TRY(checkLost());
+  return std::unique_ptr<CommandList>(std::make_unique<VulkanCommandList>(*this));
 }
 
 Status VulkanDevice::waitIdle() {

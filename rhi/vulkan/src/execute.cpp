@@ -431,17 +431,6 @@ class Executor {
   uint32_t passWidth_ = 0, passHeight_ = 0;
 };
 
-// Resources may be destroyed between recording and submit; nothing runs if any of them was.
-template <class HandleT>
-Status checkLive(VulkanDevice& device, const std::vector<HandleT>& handles, const char* kind) {
-  for (HandleT handle : handles)
-    if (!device.object(handle))
-      return makeError(
-          ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
-          std::string("submit: a ") + kind + " the list uses was destroyed after it was recorded");
-  return okStatus();
-}
-
 }  // namespace
 
 Result<const RecordedList*> VulkanDevice::prepareList(CommandList& list, const char* call) {
@@ -451,13 +440,7 @@ Result<const RecordedList*> VulkanDevice::prepareList(CommandList& list, const c
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                      std::string(call) + ": the command list was created by another device");
   DERMIS_TRY(vkList->seal());
-  const RecordedList& recorded = vkList->recorded();
-  DERMIS_TRY(checkLive(*this, recorded.buffers, "buffer"));
-  DERMIS_TRY(checkLive(*this, recorded.textures, "texture"));
-  DERMIS_TRY(checkLive(*this, recorded.samplers, "sampler"));
-  DERMIS_TRY(checkLive(*this, recorded.pipelines, "pipeline"));
-  DERMIS_TRY(checkLive(*this, recorded.queryPools, "timestamp pool"));
-  return &recorded;
+  return &vkList->recorded();
 }
 
 Status VulkanDevice::submit(CommandList& list) {

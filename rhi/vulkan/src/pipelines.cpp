@@ -5,16 +5,13 @@
 #include <array>
 #include <string>
 
+#include "dermis/rhi/common/description_checks.h"
 #include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"
 
 namespace dermis::rhi::vulkan {
 namespace {
-
-Error invalid(const std::string& name, const std::string& problem) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::PipelineInvalid, name + ": " + problem);
-}
 
 VkDescriptorType descriptorType(BindingType type) {
   switch (type) {
@@ -37,89 +34,6 @@ VkShaderStageFlags stageFlags(StageFlags stages, bool compute) {
   if (hasFlag(stages, StageFlags::Vertex)) flags |= VK_SHADER_STAGE_VERTEX_BIT;
   if (hasFlag(stages, StageFlags::Fragment)) flags |= VK_SHADER_STAGE_FRAGMENT_BIT;
   return flags ? flags : VkShaderStageFlags(VK_SHADER_STAGE_ALL_GRAPHICS);
-}
-
-uint32_t bindingLimit(const Limits& limits, BindingType type) {
-  switch (type) {
-    case BindingType::UniformBuffer:
-      return limits.maxUniformBindings;
-    case BindingType::StorageBuffer:
-      return limits.maxStorageBindings;
-    case BindingType::SampledTexture:
-      return limits.maxTextureUnits;
-    case BindingType::StorageTexture:
-      return limits.maxImageUnits;
-  }
-  return 0;
-}
-
-Status checkBindings(const std::vector<BindingSlot>& bindings, const Limits& limits,
-                     const std::string& name) {
-  for (size_t i = 0; i < bindings.size(); ++i) {
-    const BindingSlot& slot = bindings[i];
-    for (size_t j = 0; j < i; ++j)
-      if (bindings[j].binding == slot.binding)
-        return makeError(ErrorCode::InvalidArgument, MessageId::PipelineBindingConflict,
-                         name + ": binding " + std::to_string(slot.binding) + " is declared twice (" +
-                             bindingTypeName(bindings[j].type) + " and " + bindingTypeName(slot.type) + ")");
-    const uint32_t limit = bindingLimit(limits, slot.type);
-    if (slot.binding >= limit)
-      return invalid(name, std::string(bindingTypeName(slot.type)) + " binding " +
-                               std::to_string(slot.binding) + " is beyond the device's " +
-                               std::to_string(limit) + " binding points");
-  }
-  return okStatus();
-}
-
-Result<const VulkanShader*> stageShader(VulkanDevice& device, ShaderHandle handle, ShaderStage stage,
-                                        const char* slot, const std::string& name) {
-  DERMIS_ASSIGN_OR_RETURN(const VulkanShader* shader,
-                          findObject(device, handle, "shader", name + " " + slot));
-  if (shader->stage != stage)
-    return makeError(ErrorCode::InvalidArgument, MessageId::ShaderWrongStage,
-                     name + ": " + slot + " is " + shaderStageName(shader->stage) + " shader " +
-                         shader->debugName + ", expected a " + shaderStageName(stage) + " shader");
-  return shader;
-}
-
-Status checkVertexInput(const GraphicsPipelineDesc& desc, const Limits& limits, const std::string& name) {
-  if (desc.vertexBuffers.size() > limits.maxVertexBindings)
-    return invalid(name, std::to_string(desc.vertexBuffers.size()) + " vertex buffers, the device has " +
-                             std::to_string(limits.maxVertexBindings) + " binding slots");
-  for (const VertexBufferLayout& layout : desc.vertexBuffers)
-    if (layout.stride > limits.maxVertexStride)
-      return invalid(
-          name, "vertex stride " + std::to_string(layout.stride) + " exceeds maxVertexInputBindingStride");
-  for (size_t i = 0; i < desc.vertexAttributes.size(); ++i) {
-    const VertexAttribute& a = desc.vertexAttributes[i];
-    const std::string which = "vertex attribute at location " + std::to_string(a.location);
-    if (a.location >= limits.maxVertexAttribs)
-      return invalid(name, which + " is beyond maxVertexInputAttributes");
-    if (a.bufferSlot >= desc.vertexBuffers.size())
-      return invalid(name, which + " reads buffer slot " + std::to_string(a.bufferSlot) + ", but only " +
-                               std::to_string(desc.vertexBuffers.size()) + " vertex buffers are declared");
-    if (a.offset > limits.maxVertexOffset)
-      return invalid(name, which + " has offset " + std::to_string(a.offset) + ", beyond the device's limit");
-    for (size_t j = 0; j < i; ++j)
-      if (desc.vertexAttributes[j].location == a.location) return invalid(name, which + " is declared twice");
-  }
-  return okStatus();
-}
-
-Status checkAttachmentFormats(const GraphicsPipelineDesc& desc, const Limits& limits,
-                              const std::string& name) {
-  if (desc.colorFormats.size() > limits.maxDrawBuffers)
-    return invalid(name, std::to_string(desc.colorFormats.size()) + " colour targets, the device draws to " +
-                             std::to_string(limits.maxDrawBuffers));
-  for (Format format : desc.colorFormats) {
-    const FormatInfo& info = formatInfo(format);
-    if (!info.canRender || info.isDepth)
-      return invalid(name, std::string("colour format ") + info.name + " cannot be rendered to");
-  }
-  if (desc.depthFormat != Format::Undefined && !formatInfo(desc.depthFormat).isDepth)
-    return invalid(name,
-                   std::string("depth format ") + formatName(desc.depthFormat) + " is not a depth format");
-  return okStatus();
 }
 
 VkPipelineColorBlendAttachmentState blendState(BlendMode mode) {
@@ -182,17 +96,18 @@ Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipeli
   DERMIS_TRY(checkLost());
   const std::string label = describe("pipeline", desc.debugName);
   const std::string name = "createGraphicsPipeline " + label;
-  DERMIS_ASSIGN_OR_RETURN(const VulkanShader* vertex,
-                          stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
+  DERMIS_ASSIGN_OR_RETURN(
+      const VulkanShader* vertex,
+      common::stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
   // A null fragment shader makes a depth-only pipeline (shadow maps).
   const VulkanShader* fragment = nullptr;
   if (!desc.fragmentShader.isNull()) {
-    DERMIS_ASSIGN_OR_RETURN(
-        fragment, stageShader(*this, desc.fragmentShader, ShaderStage::Fragment, "fragmentShader", name));
+    DERMIS_ASSIGN_OR_RETURN(fragment, common::stageShader(*this, desc.fragmentShader, ShaderStage::Fragment,
+                                                          "fragmentShader", name));
   }
-  DERMIS_TRY(checkBindings(desc.bindings, limits_, name));
-  DERMIS_TRY(checkVertexInput(desc, limits_, name));
-  DERMIS_TRY(checkAttachmentFormats(desc, limits_, name));
+  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
+  DERMIS_TRY(common::checkVertexInput(desc, limits_, kLimitNames, name));
+  DERMIS_TRY(common::checkAttachmentFormats(desc, limits_, kLimitNames, name));
   DERMIS_ASSIGN_OR_RETURN(LayoutPair layouts,
                           createLayouts(device_, allocator_, desc.bindings, false, label));
 
@@ -306,8 +221,8 @@ Result<PipelineHandle> VulkanDevice::createComputePipeline(const ComputePipeline
   const std::string name = "createComputePipeline " + label;
   DERMIS_ASSIGN_OR_RETURN(
       const VulkanShader* compute,
-      stageShader(*this, desc.computeShader, ShaderStage::Compute, "computeShader", name));
-  DERMIS_TRY(checkBindings(desc.bindings, limits_, name));
+      common::stageShader(*this, desc.computeShader, ShaderStage::Compute, "computeShader", name));
+  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
   DERMIS_ASSIGN_OR_RETURN(LayoutPair layouts, createLayouts(device_, allocator_, desc.bindings, true, label));
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,

@@ -1,32 +1,15 @@
 // Textures: optimal-tiling 2D images with a view of every mip level (sampling) and one per level
 // (attachments, storage). writeTexture uploads one level through a staging buffer.
-#include <algorithm>
-#include <bit>
 #include <cstring>
 #include <string>
 
 #include "barriers.h"
+#include "dermis/rhi/common/description_checks.h"
 #include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"
 
 namespace dermis::rhi::vulkan {
-namespace {
-
-uint32_t fullMipChain(uint32_t width, uint32_t height) {
-  return uint32_t(std::bit_width(std::max(width, height)));
-}
-
-// Usage the format cannot serve; rejected at creation as on every backend.
-const char* usageProblem(const FormatInfo& info, TextureUsage usage) {
-  if (hasFlag(usage, TextureUsage::Storage) && !info.canStorage) return "cannot be a storage image";
-  if (hasFlag(usage, TextureUsage::RenderTarget) && (!info.canRender || info.isDepth))
-    return "cannot be a colour render target";
-  if (hasFlag(usage, TextureUsage::DepthTarget) && !info.isDepth) return "cannot be a depth target";
-  return nullptr;
-}
-
-}  // namespace
 
 Result<VkImageView> VulkanDevice::createView(VkImage image, Format format, uint32_t baseMip,
                                              uint32_t mipCount, const std::string& name) {
@@ -47,31 +30,7 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
   const std::string label = describe("texture", desc.debugName);
   const std::string name = "createTexture " + label;
   const FormatInfo& info = formatInfo(desc.format);
-  if (desc.format == Format::Undefined)
-    return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureUnsupportedFormat,
-                     name + ": format " + info.name + " cannot be stored");
-  if (desc.usage == TextureUsage::None)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureNoUsage, name + ": no usage");
-  const std::string size = std::to_string(desc.width) + "x" + std::to_string(desc.height);
-  if (desc.width == 0 || desc.height == 0)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureZeroSize,
-                     name + ": width and height must be > 0 (got " + size + ")");
-  if (desc.width > limits_.maxTextureSize || desc.height > limits_.maxTextureSize)
-    return makeError(
-        ErrorCode::InvalidArgument, MessageId::TextureTooLarge,
-        name + ": " + size + " exceeds maxImageDimension2D " + std::to_string(limits_.maxTextureSize));
-  const uint32_t chain = fullMipChain(desc.width, desc.height);
-  if (desc.mipLevels == 0 || desc.mipLevels > chain)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureBadMip,
-                     name + ": " + std::to_string(desc.mipLevels) + " mip levels requested, a " + size +
-                         " texture has 1 to " + std::to_string(chain));
-  if (const char* problem = usageProblem(info, desc.usage))
-    return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureFormatUsage,
-                     name + ": format " + info.name + " " + problem);
-  if (info.isCompressed && (desc.width % info.blockSize || desc.height % info.blockSize))
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureBlockAlignment,
-                     name + ": " + info.name + " needs a size in whole " + std::to_string(info.blockSize) +
-                         "x" + std::to_string(info.blockSize) + " blocks (got " + size + ")");
+  DERMIS_TRY(common::checkTextureDesc(desc, desc.format != Format::Undefined, limits_, kLimitNames, name));
   VkFormatProperties properties;
   vkGetPhysicalDeviceFormatProperties(physical_, vkFormat(desc.format), &properties);
   const VkFormatFeatureFlags needed = requiredFeatures(desc.usage, desc.format);
@@ -131,7 +90,7 @@ Result<TextureHandle> VulkanDevice::importImage(const HostImage& host) {
   const std::string label = describe("host image", desc.debugName);
   const FormatInfo& info = formatInfo(desc.format);
   if (!host.image || desc.format == Format::Undefined || desc.width == 0 || desc.height == 0 ||
-      desc.mipLevels == 0 || desc.usage == TextureUsage::None || usageProblem(info, desc.usage))
+      desc.mipLevels == 0 || desc.usage == TextureUsage::None || common::usageProblem(info, desc.usage))
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdHostImageInvalid,
                      "importImage " + label +
                          ": needs an image, a format, a size, mip levels and a usage the format supports");

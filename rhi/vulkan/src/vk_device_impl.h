@@ -14,32 +14,17 @@
 #include <vector>
 
 #include "debug_utils.h"
+#include "dermis/rhi/common/command_recorder.h"
+#include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/detail/handle_pool.h"
 #include "dermis/rhi/vulkan/vulkan_device.h"
 #include "submissions.h"
 
 namespace dermis::rhi::vulkan {
 
-// What the device can do, queried once so recording validates without touching Vulkan. Field names match
-// the GL backend's, so both record with the same checks.
-struct Limits {
-  uint32_t maxTextureSize = 0;
-  uint32_t maxDrawBuffers = 0;
-  uint32_t maxVertexAttribs = 0;
-  uint32_t maxVertexBindings = 0;
-  uint32_t maxVertexStride = 0;
-  uint32_t maxVertexOffset = 0;
-  uint32_t maxTextureUnits = 0;
-  uint32_t maxImageUnits = 0;
-  uint32_t maxUniformBindings = 0;
-  uint32_t maxStorageBindings = 0;
-  uint32_t uniformAlignment = 0;
-  uint32_t storageAlignment = 0;
-  uint32_t maxComputeInvocations = 0;
-  std::array<uint32_t, 3> maxComputeGroups{};
-  float maxAnisotropy = 0.0f;  // 0 without the samplerAnisotropy feature
-  uint32_t maxDebugMessageLength = 0;
-  uint32_t maxDebugGroupDepth = 0;
+// What the device can do, queried once so recording validates without touching Vulkan: the limits both
+// backends record with, and what only Vulkan needs.
+struct Limits : common::DeviceLimits {
   float timestampPeriod = 1.0f;  // nanoseconds per tick
   uint64_t nonCoherentAtomSize = 1;
 };
@@ -80,25 +65,18 @@ struct VulkanShader {
   std::vector<uint32_t> inputLocations;
 };
 
-struct VulkanPipeline {
-  bool compute = false;
+struct VulkanPipeline : common::PipelineInterface {
   VkPipeline pipeline = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  std::vector<VertexBufferLayout> vertexBuffers;
-  std::vector<Format> colorFormats;
-  Format depthFormat = Format::Undefined;
-  std::vector<BindingSlot> bindings;
-  std::string debugName;
 };
 
 struct VulkanQueryPool {
   VkQueryPool pool = VK_NULL_HANDLE;
   uint32_t count = 0;
   std::vector<uint8_t> written;  // set when a submitted list wrote the query
+  uint32_t size() const { return count; }
 };
-
-class VulkanCommandList;
 
 class VulkanDevice final : public Device {
  public:
@@ -144,6 +122,13 @@ class VulkanDevice final : public Device {
   Result<TextureHandle> importImage(const HostImage& image);
 
   // -- backend internals --
+  static constexpr common::LimitNames kLimitNames{"device",
+                                                  "maxImageDimension2D",
+                                                  "maxVertexInputAttributes",
+                                                  "maxVertexInputBindingStride",
+                                                  "maxComputeWorkGroupCount",
+                                                  "the device's label limit",
+                                                  "the device's label limit"};
   VkDevice vk() const { return device_; }
   const Limits& limits() const { return limits_; }
   const DebugUtils& debugUtils() const { return debug_; }
@@ -175,7 +160,7 @@ class VulkanDevice final : public Device {
   Status noteLoss(Status status);
   void reportStale(const char* kind, bool wasIssued) const;
   // Validates a submitted or host-recorded list: same device, sealed without error, every handle alive.
-  Result<const struct RecordedList*> prepareList(CommandList& list, const char* call);
+  Result<const common::RecordedList*> prepareList(CommandList& list, const char* call);
   // Runs `record` in a one-shot command buffer on the queue and waits for it (load-time transfers).
   Status runOneShot(const std::string& what, const std::function<void(VkCommandBuffer)>& record);
   Result<VkImageView> createView(VkImage image, Format format, uint32_t baseMip, uint32_t mipCount,
@@ -221,13 +206,6 @@ class VulkanDevice final : public Device {
   std::vector<Garbage> garbage_;
 };
 
-// The live object behind a handle, or HandleNull/HandleStale naming the call and the kind of object.
-template <class HandleT>
-auto findObject(VulkanDevice& device, HandleT handle, const char* kind, std::string_view call)
-    -> Result<decltype(device.object(handle))> {
-  if (auto* object = device.object(handle)) return object;
-  return makeError(ErrorCode::InvalidHandle, handle.isNull() ? MessageId::HandleNull : MessageId::HandleStale,
-                   std::string(call) + ": " + (handle.isNull() ? "null " : "stale ") + kind + " handle");
-}
+using common::findObject;
 
 }  // namespace dermis::rhi::vulkan

@@ -55,10 +55,4 @@ Status check(VkResult result, std::string_view what) {
   return makeError(ErrorCode::Backend, MessageId::DeviceBackendError, std::move(text));
 }
 
-std::string describe(std::string_view kind, const std::string& debugName) {
-  std::string text(kind);
-  if (debugName.empty()) return text + " (unnamed)";
-  return text + " '" + debugName + "'";
-}
-
 }  // namespace dermis::rhi::vulkan

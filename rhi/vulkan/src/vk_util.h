@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/result.h"
 
 namespace dermis::rhi::vulkan {
@@ -16,7 +17,6 @@ const char* vkResultName(VkResult result);
 // anything else DeviceBackendError. `what` names the call and the object ("vkCreateImage for texture 'a'").
 Status check(VkResult result, std::string_view what);
 
-// "texture 'albedo'", or "texture (unnamed)".
-std::string describe(std::string_view kind, const std::string& debugName);
+using common::describe;
 
 }  // namespace dermis::rhi::vulkan

@@ -1,13 +1,13 @@
-// Record-time validation. Each check is a lookup or a comparison; nothing here calls GL.
-#include "command_list.h"
+// Record-time validation. Each check is a lookup or a comparison; nothing here calls an API.
+#include "dermis/rhi/common/command_recorder.h"
 
 #include <algorithm>
 #include <string>
 
-#include "gl_device_impl.h"
-#include "gl_util.h"
+#include "dermis/rhi/common/object_lookup.h"
+#include "dermis/rhi/format.h"
 
-namespace dermis::rhi::gl {
+namespace dermis::rhi::common {
 namespace {
 
 constexpr size_t kMaxPushUniformBytes = 4096;
@@ -22,17 +22,12 @@ uint32_t indexBytes(IndexType type) {
 
 }  // namespace
 
-Result<std::unique_ptr<CommandList>> GlDevice::createCommandList() {
-  DERMIS_TRY(checkLost());
-  return std::unique_ptr<CommandList>(std::make_unique<GlCommandList>(*this));
-}
-
-Status GlCommandList::status() const {
+Status CommandRecorder::status() const {
   if (failed_) return error_;
   return okStatus();
 }
 
-Status GlCommandList::seal() {
+Status CommandRecorder::seal() {
   if (sealed_)
     return makeError(ErrorCode::InvalidUsage, MessageId::CmdListReused,
                      "submit: this command list was submitted before; record a new list for each submission");
@@ -44,18 +39,33 @@ Status GlCommandList::seal() {
   if (labelDepth_)
     return makeError(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
                      "submit: " + str(labelDepth_) + " debug label(s) still open (missing endDebugLabel)");
+  DERMIS_TRY(checkLive(recorded_.buffers, "buffer"));
+  DERMIS_TRY(checkLive(recorded_.textures, "texture"));
+  DERMIS_TRY(checkLive(recorded_.samplers, "sampler"));
+  DERMIS_TRY(checkLive(recorded_.pipelines, "pipeline"));
+  DERMIS_TRY(checkLive(recorded_.queryPools, "timestamp pool"));
   return okStatus();
 }
 
-void GlCommandList::fail(ErrorCode code, MessageId id, std::string message) {
+template <class HandleT>
+Status CommandRecorder::checkLive(const std::vector<HandleT>& handles, const char* kind) const {
+  for (HandleT handle : handles)
+    if (!find(handle))
+      return makeError(
+          ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
+          std::string("submit: a ") + kind + " the list uses was destroyed after it was recorded");
+  return okStatus();
+}
+
+void CommandRecorder::fail(ErrorCode code, MessageId id, std::string message) {
   if (failed_) return;
   failed_ = true;
   error_ = makeError(code, id, std::move(message));
 }
 
 template <class HandleT>
-auto* GlCommandList::use(HandleT handle, const char* kind, const char* call) {
-  auto* object = device_.object(handle);
+auto CommandRecorder::use(HandleT handle, const char* kind, const char* call) {
+  auto object = find(handle);
   if (object)
     remember(handle);
   else
@@ -64,29 +74,29 @@ auto* GlCommandList::use(HandleT handle, const char* kind, const char* call) {
   return object;
 }
 
-bool GlCommandList::checkNotInPass(const char* call) {
+bool CommandRecorder::checkNotInPass(const char* call) {
   if (!pass_) return true;
   fail(ErrorCode::InvalidUsage, MessageId::CmdBadArgument,
        std::string(call) + " inside a render pass; copies and transfers go between passes");
   return false;
 }
 
-bool GlCommandList::checkBindingNumber(BindingType type, uint32_t binding, const char* call) {
-  const Limits& limits = device_.limits();
+bool CommandRecorder::checkBindingNumber(BindingType type, uint32_t binding, const char* call) {
+  const DeviceLimits& limits = limits_;
   const uint32_t limit = type == BindingType::UniformBuffer    ? limits.maxUniformBindings
                          : type == BindingType::StorageBuffer  ? limits.maxStorageBindings
                          : type == BindingType::SampledTexture ? limits.maxTextureUnits
                                                                : limits.maxImageUnits;
   if (binding < limit) return true;
   fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-       std::string(call) + ": binding " + str(binding) + " is beyond the context's " + str(limit) + " " +
-           bindingTypeName(type) + " binding points");
+       std::string(call) + ": binding " + str(binding) + " is beyond the " + names_.owner + "'s " +
+           str(limit) + " " + bindingTypeName(type) + " binding points");
   return false;
 }
 
 // ---- render passes ----------------------------------------------------------------------------------------
 
-void GlCommandList::beginRenderPass(const RenderPassDesc& desc) {
+void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
   if (!recording()) return;
   const char* call = "beginRenderPass";
   if (pass_)
@@ -94,59 +104,59 @@ void GlCommandList::beginRenderPass(const RenderPassDesc& desc) {
                 "beginRenderPass inside an open render pass (end the previous pass first)");
   if (desc.colors.empty() && desc.depth.texture.isNull())
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument, "beginRenderPass: no attachments");
-  if (desc.colors.size() > device_.limits().maxDrawBuffers)
+  if (desc.colors.size() > limits_.maxDrawBuffers)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "beginRenderPass: " + str(desc.colors.size()) + " colour attachments, the context draws to " +
-                    str(device_.limits().maxDrawBuffers));
+                "beginRenderPass: " + str(desc.colors.size()) + " colour attachments, the " + names_.owner +
+                    " draws to " + str(limits_.maxDrawBuffers));
 
   PassState pass;
   pass.labelDepth = labelDepth_;
   uint32_t width = 0, height = 0;
-  auto checkSize = [&](const GlTexture& texture, uint32_t mip) {
-    const uint32_t w = mipExtent(texture.desc.width, mip), h = mipExtent(texture.desc.height, mip);
+  auto checkSize = [&](const TextureDesc& texture, uint32_t mip) {
+    const uint32_t w = mipExtent(texture.width, mip), h = mipExtent(texture.height, mip);
     if (width == 0) width = w, height = h;
     if (w == width && h == height) return true;
     fail(ErrorCode::InvalidArgument, MessageId::CmdAttachmentSizeMismatch,
-         "beginRenderPass: " + describe("attachment", texture.desc.debugName) + " is " + str(w) + "x" +
-             str(h) + ", the pass's other attachments " + str(width) + "x" + str(height));
+         "beginRenderPass: " + describe("attachment", texture.debugName) + " is " + str(w) + "x" + str(h) +
+             ", the pass's other attachments " + str(width) + "x" + str(height));
     return false;
   };
   for (const ColorAttachment& color : desc.colors) {
-    const GlTexture* texture = use(color.texture, "colour attachment texture", call);
+    const TextureDesc* texture = use(color.texture, "colour attachment texture", call);
     if (!texture) return;
-    if (!hasFlag(texture->desc.usage, TextureUsage::RenderTarget))
+    if (!hasFlag(texture->usage, TextureUsage::RenderTarget))
       return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                  "beginRenderPass: colour attachment " + describe("texture", texture->desc.debugName) +
+                  "beginRenderPass: colour attachment " + describe("texture", texture->debugName) +
                       " was created without RenderTarget usage");
-    if (color.mipLevel >= texture->desc.mipLevels)
+    if (color.mipLevel >= texture->mipLevels)
       return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                  "beginRenderPass: colour attachment " + describe("texture", texture->desc.debugName) +
+                  "beginRenderPass: colour attachment " + describe("texture", texture->debugName) +
                       " has no mip level " + str(color.mipLevel));
     if (!checkSize(*texture, color.mipLevel)) return;
-    pass.colors.push_back(texture->desc.format);
+    pass.colors.push_back(texture->format);
     pass.attachments.push_back(color.texture);
   }
   if (!desc.depth.texture.isNull()) {
-    const GlTexture* texture = use(desc.depth.texture, "depth attachment texture", call);
+    const TextureDesc* texture = use(desc.depth.texture, "depth attachment texture", call);
     if (!texture) return;
-    if (!hasFlag(texture->desc.usage, TextureUsage::DepthTarget))
+    if (!hasFlag(texture->usage, TextureUsage::DepthTarget))
       return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                  "beginRenderPass: depth attachment " + describe("texture", texture->desc.debugName) +
+                  "beginRenderPass: depth attachment " + describe("texture", texture->debugName) +
                       " was created without DepthTarget usage");
     if (!checkSize(*texture, 0)) return;
-    pass.depth = texture->desc.format;
+    pass.depth = texture->format;
     pass.attachments.push_back(desc.depth.texture);
   }
-  // The pass's own label (its debugName) takes one group of the context's stack.
-  if (!desc.debugName.empty() && labelDepth_ + 2 >= device_.limits().maxDebugGroupDepth)
+  // The pass's own label (its debugName) takes one group of the label stack.
+  if (!desc.debugName.empty() && labelDepth_ + 2 >= limits_.maxDebugGroupDepth)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "beginRenderPass: debug groups nest deeper than the context's stack");
+                std::string("beginRenderPass: debug groups nest deeper than ") + names_.passLabelLimit);
   pass_ = std::move(pass);
   recorded_.commands.push_back(cmd::BeginRenderPass{uint32_t(recorded_.passes.size())});
   recorded_.passes.push_back(desc);
 }
 
-void GlCommandList::endRenderPass() {
+void CommandRecorder::endRenderPass() {
   if (!recording()) return;
   if (!pass_)
     return fail(ErrorCode::InvalidUsage, MessageId::CmdEndWithoutBegin,
@@ -158,7 +168,7 @@ void GlCommandList::endRenderPass() {
   recorded_.commands.push_back(cmd::EndRenderPass{});
 }
 
-void GlCommandList::setViewport(const Viewport& viewport) {
+void CommandRecorder::setViewport(const Viewport& viewport) {
   if (!recording()) return;
   if (!(viewport.width >= 0 && viewport.height >= 0))
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
@@ -166,118 +176,119 @@ void GlCommandList::setViewport(const Viewport& viewport) {
   recorded_.commands.push_back(cmd::SetViewport{viewport});
 }
 
-void GlCommandList::setScissor(const Rect& rect) {
+void CommandRecorder::setScissor(const Rect& rect) {
   if (!recording()) return;
   recorded_.commands.push_back(cmd::SetScissor{rect});
 }
 
 // ---- state ------------------------------------------------------------------------------------------------
 
-void GlCommandList::bindPipeline(PipelineHandle pipeline) {
+void CommandRecorder::bindPipeline(PipelineHandle pipeline) {
   if (!recording() || !use(pipeline, "pipeline", "bindPipeline")) return;
   pipeline_ = pipeline;
   recorded_.commands.push_back(cmd::BindPipeline{pipeline});
 }
 
-void GlCommandList::bindVertexBuffer(uint32_t slot, BufferHandle buffer, uint64_t offset) {
+void CommandRecorder::bindVertexBuffer(uint32_t slot, BufferHandle buffer, uint64_t offset) {
   if (!recording()) return;
-  const GlBuffer* object = use(buffer, "vertex buffer", "bindVertexBuffer");
+  const BufferDesc* object = use(buffer, "vertex buffer", "bindVertexBuffer");
   if (!object) return;
-  if (slot >= device_.limits().maxVertexBindings)
+  if (slot >= limits_.maxVertexBindings)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "bindVertexBuffer: slot " + str(slot) + " is beyond the context's " +
-                    str(device_.limits().maxVertexBindings));
-  if (!hasFlag(object->desc.usage, BufferUsage::Vertex))
+                "bindVertexBuffer: slot " + str(slot) + " is beyond the " + names_.owner + "'s " +
+                    str(limits_.maxVertexBindings));
+  if (!hasFlag(object->usage, BufferUsage::Vertex))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                "bindVertexBuffer: " + describe("buffer", object->desc.debugName) + " lacks Vertex usage");
-  if (offset >= object->desc.size)
+                "bindVertexBuffer: " + describe("buffer", object->debugName) + " lacks Vertex usage");
+  if (offset >= object->size)
     return fail(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
                 "bindVertexBuffer: offset " + str(offset) + " is past the end of " +
-                    describe("buffer", object->desc.debugName));
+                    describe("buffer", object->debugName));
   vertexSlots_ |= 1u << slot;
   recorded_.commands.push_back(cmd::BindVertexBuffer{slot, buffer, offset});
 }
 
-void GlCommandList::bindIndexBuffer(BufferHandle buffer, IndexType type, uint64_t offset) {
+void CommandRecorder::bindIndexBuffer(BufferHandle buffer, IndexType type, uint64_t offset) {
   if (!recording()) return;
-  const GlBuffer* object = use(buffer, "index buffer", "bindIndexBuffer");
+  const BufferDesc* object = use(buffer, "index buffer", "bindIndexBuffer");
   if (!object) return;
-  if (!hasFlag(object->desc.usage, BufferUsage::Index))
+  if (!hasFlag(object->usage, BufferUsage::Index))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                "bindIndexBuffer: " + describe("buffer", object->desc.debugName) + " lacks Index usage");
-  if (offset % indexBytes(type) || offset >= object->desc.size)
+                "bindIndexBuffer: " + describe("buffer", object->debugName) + " lacks Index usage");
+  if (offset % indexBytes(type) || offset >= object->size)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                 "bindIndexBuffer: offset " + str(offset) +
                     " is unaligned for the index type or past the end of " +
-                    describe("buffer", object->desc.debugName));
+                    describe("buffer", object->debugName));
   indexType_ = type;
   recorded_.commands.push_back(cmd::BindIndexBuffer{buffer, type, offset});
 }
 
-void GlCommandList::bindBufferRange(BindingType type, uint32_t binding, BufferHandle buffer, uint64_t offset,
-                                    uint64_t size, const char* call) {
+void CommandRecorder::bindBufferRange(BindingType type, uint32_t binding, BufferHandle buffer,
+                                      uint64_t offset, uint64_t size, const char* call) {
   if (!recording()) return;
   const bool uniform = type == BindingType::UniformBuffer;
-  const GlBuffer* object = use(buffer, uniform ? "uniform buffer" : "storage buffer", call);
+  const BufferDesc* object = use(buffer, uniform ? "uniform buffer" : "storage buffer", call);
   if (!object || !checkBindingNumber(type, binding, call)) return;
-  auto name = [&] { return describe("buffer", object->desc.debugName); };
-  if (!hasFlag(object->desc.usage, uniform ? BufferUsage::Uniform : BufferUsage::Storage))
+  auto name = [&] { return describe("buffer", object->debugName); };
+  if (!hasFlag(object->usage, uniform ? BufferUsage::Uniform : BufferUsage::Storage))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
                 std::string(call) + ": " + name() + " lacks " + (uniform ? "Uniform" : "Storage") + " usage");
-  const uint32_t alignment = uniform ? device_.limits().uniformAlignment : device_.limits().storageAlignment;
+  const uint32_t alignment = uniform ? limits_.uniformAlignment : limits_.storageAlignment;
   if (offset % alignment)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                std::string(call) + ": offset " + str(offset) + " is not a multiple of the context's " +
-                    str(alignment) + "-byte offset alignment");
-  if (offset >= object->desc.size || size > object->desc.size - offset)
+                std::string(call) + ": offset " + str(offset) + " is not a multiple of the " + names_.owner +
+                    "'s " + str(alignment) + "-byte offset alignment");
+  if (offset >= object->size || size > object->size - offset)
     return fail(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
                 std::string(call) + ": range at " + str(offset) + " of " + str(size) + " bytes is outside " +
-                    name() + " (" + str(object->desc.size) + " bytes)");
-  if (size == 0) size = object->desc.size - offset;
+                    name() + " (" + str(object->size) + " bytes)");
+  if (size == 0) size = object->size - offset;
   bindings_[binding] = Binding{type, {}};
   recorded_.commands.push_back(cmd::BindBufferRange{type, binding, buffer, offset, size});
 }
 
-void GlCommandList::bindUniformBuffer(uint32_t binding, BufferHandle buffer, uint64_t offset, uint64_t size) {
+void CommandRecorder::bindUniformBuffer(uint32_t binding, BufferHandle buffer, uint64_t offset,
+                                        uint64_t size) {
   bindBufferRange(BindingType::UniformBuffer, binding, buffer, offset, size, "bindUniformBuffer");
 }
 
-void GlCommandList::bindStorageBuffer(uint32_t binding, BufferHandle buffer, uint64_t offset, uint64_t size) {
+void CommandRecorder::bindStorageBuffer(uint32_t binding, BufferHandle buffer, uint64_t offset,
+                                        uint64_t size) {
   bindBufferRange(BindingType::StorageBuffer, binding, buffer, offset, size, "bindStorageBuffer");
 }
 
-void GlCommandList::bindTexture(uint32_t binding, TextureHandle texture, SamplerHandle sampler) {
+void CommandRecorder::bindTexture(uint32_t binding, TextureHandle texture, SamplerHandle sampler) {
   if (!recording()) return;
   const char* call = "bindTexture";
-  const GlTexture* object = use(texture, "texture", call);
+  const TextureDesc* object = use(texture, "texture", call);
   if (!object || !use(sampler, "sampler", call) ||
       !checkBindingNumber(BindingType::SampledTexture, binding, call))
     return;
-  if (!hasFlag(object->desc.usage, TextureUsage::Sampled))
+  if (!hasFlag(object->usage, TextureUsage::Sampled))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                "bindTexture: " + describe("texture", object->desc.debugName) + " lacks Sampled usage");
+                "bindTexture: " + describe("texture", object->debugName) + " lacks Sampled usage");
   bindings_[binding] = Binding{BindingType::SampledTexture, texture};
   recorded_.commands.push_back(cmd::BindTexture{binding, texture, sampler});
 }
 
-void GlCommandList::bindStorageTexture(uint32_t binding, TextureHandle texture, uint32_t mipLevel) {
+void CommandRecorder::bindStorageTexture(uint32_t binding, TextureHandle texture, uint32_t mipLevel) {
   if (!recording()) return;
   const char* call = "bindStorageTexture";
-  const GlTexture* object = use(texture, "texture", call);
+  const TextureDesc* object = use(texture, "texture", call);
   if (!object || !checkBindingNumber(BindingType::StorageTexture, binding, call)) return;
-  if (!hasFlag(object->desc.usage, TextureUsage::Storage))
-    return fail(
-        ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-        "bindStorageTexture: " + describe("texture", object->desc.debugName) + " lacks Storage usage");
-  if (mipLevel >= object->desc.mipLevels)
+  if (!hasFlag(object->usage, TextureUsage::Storage))
+    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+                "bindStorageTexture: " + describe("texture", object->debugName) + " lacks Storage usage");
+  if (mipLevel >= object->mipLevels)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "bindStorageTexture: " + describe("texture", object->desc.debugName) + " has no mip level " +
+                "bindStorageTexture: " + describe("texture", object->debugName) + " has no mip level " +
                     str(mipLevel));
   bindings_[binding] = Binding{BindingType::StorageTexture, {}};
   recorded_.commands.push_back(cmd::BindStorageTexture{binding, texture, mipLevel});
 }
 
-void GlCommandList::pushUniforms(uint32_t binding, std::span<const std::byte> data) {
+void CommandRecorder::pushUniforms(uint32_t binding, std::span<const std::byte> data) {
   if (!recording()) return;
   const char* call = "pushUniforms";
   if (data.empty())
@@ -289,7 +300,7 @@ void GlCommandList::pushUniforms(uint32_t binding, std::span<const std::byte> da
   if (!checkBindingNumber(BindingType::UniformBuffer, binding, call)) return;
   // Aligned here, so the executor can bind each block straight out of one upload.
   std::vector<std::byte>& bytes = recorded_.uniforms;
-  const uint64_t alignment = device_.limits().uniformAlignment;
+  const uint64_t alignment = limits_.uniformAlignment;
   const uint64_t offset = (bytes.size() + alignment - 1) / alignment * alignment;
   if (offset + data.size() > UINT32_MAX)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
@@ -302,7 +313,7 @@ void GlCommandList::pushUniforms(uint32_t binding, std::span<const std::byte> da
 
 // ---- work -------------------------------------------------------------------------------------------------
 
-bool GlCommandList::checkBindings(const GlPipeline& pipeline, const char* call) {
+bool CommandRecorder::checkBindings(const PipelineInterface& pipeline, const char* call) {
   // Names are built only on failure: these checks run for every draw.
   auto name = [&] { return describe("pipeline", pipeline.debugName); };
   for (const BindingSlot& slot : pipeline.bindings) {
@@ -324,7 +335,7 @@ bool GlCommandList::checkBindings(const GlPipeline& pipeline, const char* call) 
   return true;
 }
 
-bool GlCommandList::checkDrawTargets(const GlPipeline& pipeline, const char* call) {
+bool CommandRecorder::checkDrawTargets(const PipelineInterface& pipeline, const char* call) {
   auto name = [&] { return describe("pipeline", pipeline.debugName); };
   if (pipeline.colorFormats != pass_->colors || pipeline.depthFormat != pass_->depth) {
     auto list = [](const std::vector<Format>& colors, Format depth) {
@@ -360,14 +371,14 @@ bool GlCommandList::checkDrawTargets(const GlPipeline& pipeline, const char* cal
   return true;
 }
 
-const GlPipeline* GlCommandList::pipelineFor(bool compute, const char* call) {
+const PipelineInterface* CommandRecorder::pipelineFor(bool compute, const char* call) {
   if (pipeline_.isNull()) {
     fail(ErrorCode::InvalidUsage,
          compute ? MessageId::CmdDispatchWithoutPipeline : MessageId::CmdDrawWithoutPipeline,
          std::string(call) + " without a bound " + (compute ? "compute" : "graphics") + " pipeline");
     return nullptr;
   }
-  const GlPipeline* pipeline = use(pipeline_, "pipeline", call);
+  const PipelineInterface* pipeline = use(pipeline_, "pipeline", call);
   if (!pipeline) return nullptr;
   if (pipeline->compute != compute) {
     fail(ErrorCode::InvalidUsage, MessageId::CmdPipelineKindMismatch,
@@ -390,14 +401,14 @@ const GlPipeline* GlCommandList::pipelineFor(bool compute, const char* call) {
   return pipeline;
 }
 
-void GlCommandList::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
-                         uint32_t firstInstance) {
+void CommandRecorder::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_t firstVertex,
+                           uint32_t firstInstance) {
   if (!recording() || !pipelineFor(false, "draw")) return;
   recorded_.commands.push_back(cmd::Draw{vertexCount, instanceCount, firstVertex, firstInstance});
 }
 
-void GlCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
-                                int32_t vertexOffset, uint32_t firstInstance) {
+void CommandRecorder::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
+                                  int32_t vertexOffset, uint32_t firstInstance) {
   if (!recording() || !pipelineFor(false, "drawIndexed")) return;
   if (!indexType_)
     return fail(ErrorCode::InvalidUsage, MessageId::CmdMissingIndexBuffer,
@@ -406,36 +417,36 @@ void GlCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uin
       cmd::DrawIndexed{indexCount, instanceCount, firstIndex, vertexOffset, firstInstance});
 }
 
-void GlCommandList::dispatch(uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) {
+void CommandRecorder::dispatch(uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) {
   if (!recording() || !pipelineFor(true, "dispatch")) return;
-  const auto& limit = device_.limits().maxComputeGroups;
+  const auto& limit = limits_.maxComputeGroups;
   if (groupsX > limit[0] || groupsY > limit[1] || groupsZ > limit[2])
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "dispatch: " + str(groupsX) + "x" + str(groupsY) + "x" + str(groupsZ) +
-                    " groups exceed GL_MAX_COMPUTE_WORK_GROUP_COUNT " + str(limit[0]) + "x" + str(limit[1]) +
-                    "x" + str(limit[2]));
+                "dispatch: " + str(groupsX) + "x" + str(groupsY) + "x" + str(groupsZ) + " groups exceed " +
+                    names_.maxComputeGroups + " " + str(limit[0]) + "x" + str(limit[1]) + "x" +
+                    str(limit[2]));
   recorded_.commands.push_back(cmd::Dispatch{groupsX, groupsY, groupsZ});
 }
 
 // ---- copies -----------------------------------------------------------------------------------------------
 
-void GlCommandList::updateBuffer(BufferHandle dst, uint64_t offset, std::span<const std::byte> data) {
+void CommandRecorder::updateBuffer(BufferHandle dst, uint64_t offset, std::span<const std::byte> data) {
   const char* call = "updateBuffer";
   if (!recording() || !checkNotInPass(call)) return;
-  const GlBuffer* to = use(dst, "buffer", call);
+  const BufferDesc* to = use(dst, "buffer", call);
   if (!to) return;
-  auto name = [&] { return describe("buffer", to->desc.debugName); };
-  if (!hasFlag(to->desc.usage, BufferUsage::CopyDst))
+  auto name = [&] { return describe("buffer", to->debugName); };
+  if (!hasFlag(to->usage, BufferUsage::CopyDst))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
                 "updateBuffer: " + name() + " lacks CopyDst usage");
   if (data.empty() || data.size() > kMaxUpdateBufferBytes)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                 "updateBuffer: " + str(data.size()) + " bytes; 1 to " + str(kMaxUpdateBufferBytes) +
                     " are allowed (larger data goes through a staging buffer and copyBuffer)");
-  if (offset > to->desc.size || data.size() > to->desc.size - offset)
+  if (offset > to->size || data.size() > to->size - offset)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
                 "updateBuffer: " + str(data.size()) + " bytes at offset " + str(offset) + " do not fit " +
-                    name() + " (" + str(to->desc.size) + " bytes)");
+                    name() + " (" + str(to->size) + " bytes)");
   std::vector<std::byte>& bytes = recorded_.updates;
   if (bytes.size() + data.size() > UINT32_MAX)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
@@ -444,24 +455,23 @@ void GlCommandList::updateBuffer(BufferHandle dst, uint64_t offset, std::span<co
   bytes.insert(bytes.end(), data.begin(), data.end());
 }
 
-void GlCommandList::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHandle dst, uint64_t dstOffset,
-                               uint64_t size) {
+void CommandRecorder::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHandle dst, uint64_t dstOffset,
+                                 uint64_t size) {
   if (!recording() || !checkNotInPass("copyBuffer")) return;
-  const GlBuffer* from = use(src, "source buffer", "copyBuffer");
-  const GlBuffer* to = from ? use(dst, "destination buffer", "copyBuffer") : nullptr;
+  const BufferDesc* from = use(src, "source buffer", "copyBuffer");
+  const BufferDesc* to = from ? use(dst, "destination buffer", "copyBuffer") : nullptr;
   if (!to) return;
-  if (!hasFlag(from->desc.usage, BufferUsage::CopySrc) || !hasFlag(to->desc.usage, BufferUsage::CopyDst))
+  if (!hasFlag(from->usage, BufferUsage::CopySrc) || !hasFlag(to->usage, BufferUsage::CopyDst))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
                 "copyBuffer: the source needs CopySrc and the destination CopyDst usage (" +
-                    describe("buffer", from->desc.debugName) + " to " +
-                    describe("buffer", to->desc.debugName) + ")");
-  auto outside = [size](const GlBuffer& b, uint64_t offset) {
-    return offset > b.desc.size || size > b.desc.size - offset;
+                    describe("buffer", from->debugName) + " to " + describe("buffer", to->debugName) + ")");
+  auto outside = [size](const BufferDesc& b, uint64_t offset) {
+    return offset > b.size || size > b.size - offset;
   };
   if (outside(*from, srcOffset) || outside(*to, dstOffset))
     return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
                 "copyBuffer: " + str(size) + " bytes from offset " + str(srcOffset) + " of " +
-                    str(from->desc.size) + " to offset " + str(dstOffset) + " of " + str(to->desc.size) +
+                    str(from->size) + " to offset " + str(dstOffset) + " of " + str(to->size) +
                     " is out of range");
   if (src == dst && srcOffset < dstOffset + size && dstOffset < srcOffset + size)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
@@ -469,54 +479,51 @@ void GlCommandList::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHandl
   recorded_.commands.push_back(cmd::CopyBuffer{src, srcOffset, dst, dstOffset, size});
 }
 
-void GlCommandList::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, BufferHandle dst,
-                                        uint64_t dstOffset) {
+void CommandRecorder::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, BufferHandle dst,
+                                          uint64_t dstOffset) {
   const char* call = "copyTextureToBuffer";
   if (!recording() || !checkNotInPass(call)) return;
-  const GlTexture* from = use(src, "texture", call);
-  const GlBuffer* to = from ? use(dst, "buffer", call) : nullptr;
+  const TextureDesc* from = use(src, "texture", call);
+  const BufferDesc* to = from ? use(dst, "buffer", call) : nullptr;
   if (!to) return;
-  if (!hasFlag(from->desc.usage, TextureUsage::CopySrc) || !hasFlag(to->desc.usage, BufferUsage::CopyDst))
+  if (!hasFlag(from->usage, TextureUsage::CopySrc) || !hasFlag(to->usage, BufferUsage::CopyDst))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
                 "copyTextureToBuffer: the texture needs CopySrc and the buffer CopyDst usage (" +
-                    describe("texture", from->desc.debugName) + " to " +
-                    describe("buffer", to->desc.debugName) + ")");
-  if (mipLevel >= from->desc.mipLevels)
+                    describe("texture", from->debugName) + " to " + describe("buffer", to->debugName) + ")");
+  if (mipLevel >= from->mipLevels)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "copyTextureToBuffer: " + describe("texture", from->desc.debugName) + " has no mip level " +
+                "copyTextureToBuffer: " + describe("texture", from->debugName) + " has no mip level " +
                     str(mipLevel));
-  const uint64_t bytes = textureLevelBytes(from->desc.format, mipExtent(from->desc.width, mipLevel),
-                                           mipExtent(from->desc.height, mipLevel));
-  if (dstOffset > to->desc.size || bytes > to->desc.size - dstOffset || bytes > uint64_t(INT32_MAX))
+  const uint64_t bytes =
+      textureLevelBytes(from->format, mipExtent(from->width, mipLevel), mipExtent(from->height, mipLevel));
+  if (dstOffset > to->size || bytes > to->size - dstOffset || bytes > uint64_t(INT32_MAX))
     return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
-                "copyTextureToBuffer: mip " + str(mipLevel) + " of " +
-                    describe("texture", from->desc.debugName) + " takes " + str(bytes) +
-                    " bytes, which do not fit at offset " + str(dstOffset) + " of " +
-                    describe("buffer", to->desc.debugName) + " (" + str(to->desc.size) + " bytes)");
+                "copyTextureToBuffer: mip " + str(mipLevel) + " of " + describe("texture", from->debugName) +
+                    " takes " + str(bytes) + " bytes, which do not fit at offset " + str(dstOffset) + " of " +
+                    describe("buffer", to->debugName) + " (" + str(to->size) + " bytes)");
   recorded_.commands.push_back(cmd::CopyTextureToBuffer{src, mipLevel, dst, dstOffset});
 }
 
-void GlCommandList::copyTexture(TextureHandle src, TextureHandle dst) {
+void CommandRecorder::copyTexture(TextureHandle src, TextureHandle dst) {
   const char* call = "copyTexture";
   if (!recording() || !checkNotInPass(call)) return;
-  const GlTexture* from = use(src, "source texture", call);
-  const GlTexture* to = from ? use(dst, "destination texture", call) : nullptr;
+  const TextureDesc* from = use(src, "source texture", call);
+  const TextureDesc* to = from ? use(dst, "destination texture", call) : nullptr;
   if (!to) return;
   auto names = [&] {
-    return describe("texture", from->desc.debugName) + " to " + describe("texture", to->desc.debugName);
+    return describe("texture", from->debugName) + " to " + describe("texture", to->debugName);
   };
   if (src == dst)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                 "copyTexture: source and destination are one texture");
-  if (!hasFlag(from->desc.usage, TextureUsage::CopySrc) || !hasFlag(to->desc.usage, TextureUsage::CopyDst))
+  if (!hasFlag(from->usage, TextureUsage::CopySrc) || !hasFlag(to->usage, TextureUsage::CopyDst))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
                 "copyTexture: the source needs CopySrc and the destination CopyDst usage (" + names() + ")");
-  if (from->desc.format != to->desc.format)
+  if (from->format != to->format)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdFormatMismatch,
-                "copyTexture: " + names() + ": formats " + formatName(from->desc.format) + " and " +
-                    formatName(to->desc.format) + " differ");
-  if (from->desc.width != to->desc.width || from->desc.height != to->desc.height ||
-      from->desc.mipLevels != to->desc.mipLevels)
+                "copyTexture: " + names() + ": formats " + formatName(from->format) + " and " +
+                    formatName(to->format) + " differ");
+  if (from->width != to->width || from->height != to->height || from->mipLevels != to->mipLevels)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
                 "copyTexture: " + names() + ": sizes or mip counts differ (whole textures are copied)");
   recorded_.commands.push_back(cmd::CopyTexture{src, dst});
@@ -524,39 +531,39 @@ void GlCommandList::copyTexture(TextureHandle src, TextureHandle dst) {
 
 // ---- synchronisation and instrumentation ------------------------------------------------------------------
 
-void GlCommandList::transition(TextureHandle texture, ResourceState state) {
+void CommandRecorder::transition(TextureHandle texture, ResourceState state) {
   if (!recording() || !use(texture, "texture", "transition")) return;
   recorded_.commands.push_back(cmd::TransitionTexture{texture, state});
 }
 
-void GlCommandList::transition(BufferHandle buffer, ResourceState state) {
+void CommandRecorder::transition(BufferHandle buffer, ResourceState state) {
   if (!recording() || !use(buffer, "buffer", "transition")) return;
   recorded_.commands.push_back(cmd::TransitionBuffer{buffer, state});
 }
 
-void GlCommandList::writeTimestamp(QueryPoolHandle pool, uint32_t index) {
+void CommandRecorder::writeTimestamp(QueryPoolHandle pool, uint32_t index) {
   if (!recording()) return;
-  const GlQueryPool* object = use(pool, "timestamp pool", "writeTimestamp");
-  if (!object) return;
-  if (index >= object->queries.size())
+  const std::optional<uint32_t> count = use(pool, "timestamp pool", "writeTimestamp");
+  if (!count) return;
+  if (index >= *count)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdQueryOutOfRange,
-                "writeTimestamp: index " + str(index) + " in a pool of " + str(object->queries.size()));
+                "writeTimestamp: index " + str(index) + " in a pool of " + str(*count));
   recorded_.commands.push_back(cmd::WriteTimestamp{pool, index});
 }
 
-void GlCommandList::beginDebugLabel(std::string_view label) {
+void CommandRecorder::beginDebugLabel(std::string_view label) {
   if (!recording()) return;
   // Two groups stay free: a render pass's own label, and whatever the host pushed around submit.
-  if (labelDepth_ + 3 >= device_.limits().maxDebugGroupDepth)
+  if (labelDepth_ + 3 >= limits_.maxDebugGroupDepth)
     return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "beginDebugLabel: labels nest deeper than the context's debug group stack");
-  const size_t size = std::min<size_t>(label.size(), device_.limits().maxDebugMessageLength - 1);
+                std::string("beginDebugLabel: labels nest deeper than ") + names_.labelLimit);
+  const size_t size = std::min<size_t>(label.size(), limits_.maxDebugMessageLength - 1);
   recorded_.commands.push_back(cmd::BeginDebugLabel{uint32_t(recorded_.labels.size()), uint32_t(size)});
   recorded_.labels.append(label.substr(0, size));
   ++labelDepth_;
 }
 
-void GlCommandList::endDebugLabel() {
+void CommandRecorder::endDebugLabel() {
   if (!recording()) return;
   if (labelDepth_ == 0 || (pass_ && labelDepth_ == pass_->labelDepth))
     return fail(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
@@ -566,4 +573,4 @@ void GlCommandList::endDebugLabel() {
   recorded_.commands.push_back(cmd::EndDebugLabel{});
 }
 
-}  // namespace dermis::rhi::gl
+}  // namespace dermis::rhi::common

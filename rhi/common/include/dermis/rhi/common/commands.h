@@ -1,6 +1,6 @@
-// Recorded commands: plain data, validated at record time and replayed by the executor at submit. Large or
-// variable-sized payloads (render pass descriptions, uniform bytes, label text) live in side tables of the
-// list, so each command stays a few words.
+// Recorded commands: plain data, validated at record time (CommandRecorder) and translated by each backend's
+// executor at submit. Large or variable-sized payloads (render pass descriptions, uniform bytes, label text)
+// live in side tables of the list, so each command stays a few words.
 #pragma once
 
 #include <cstdint>
@@ -8,7 +8,7 @@
 
 #include "dermis/rhi/descriptions.h"
 
-namespace dermis::rhi::vulkan::cmd {
+namespace dermis::rhi::common::cmd {
 
 struct BeginRenderPass {
   uint32_t pass;  // index into RecordedList::passes
@@ -52,7 +52,7 @@ struct BindStorageTexture {
 };
 struct PushUniforms {
   uint32_t binding;
-  uint32_t offset;  // into RecordedList::uniforms, aligned for glBindBufferRange
+  uint32_t offset;  // into RecordedList::uniforms, aligned for the device's uniform offset alignment
   uint32_t size;
 };
 struct Draw {
@@ -110,4 +110,4 @@ using Command =
                  DrawIndexed, Dispatch, UpdateBuffer, CopyBuffer, CopyTextureToBuffer, CopyTexture,
                  TransitionTexture, TransitionBuffer, WriteTimestamp, BeginDebugLabel, EndDebugLabel>;
 
-}  // namespace dermis::rhi::vulkan::cmd
+}  // namespace dermis::rhi::common::cmd
