@@ -96,6 +96,23 @@ Status checkTextureDesc(const TextureDesc& desc, bool storable, const DeviceLimi
   return okStatus();
 }
 
+Status checkTextureUpload(const TextureDesc& desc, uint32_t mipLevel, uint64_t bytes,
+                          const std::string& name) {
+  if (mipLevel >= desc.mipLevels)
+    return makeError(
+        ErrorCode::InvalidArgument, MessageId::TextureBadMip,
+        name + ": mip level " + std::to_string(mipLevel) + " of " + std::to_string(desc.mipLevels));
+  const uint32_t width = mipExtent(desc.width, mipLevel);
+  const uint32_t height = mipExtent(desc.height, mipLevel);
+  const uint64_t expected = textureLevelBytes(desc.format, width, height);
+  if (bytes != expected)
+    return makeError(ErrorCode::InvalidArgument, MessageId::TextureUploadSize,
+                     name + ": mip " + std::to_string(mipLevel) + " (" + std::to_string(width) + "x" +
+                         std::to_string(height) + " " + formatName(desc.format) + ") takes " +
+                         std::to_string(expected) + " bytes, got " + std::to_string(bytes));
+  return okStatus();
+}
+
 Status checkPipelineBindings(const std::vector<BindingSlot>& bindings, const DeviceLimits& limits,
                              const LimitNames& names, const std::string& name) {
   for (size_t i = 0; i < bindings.size(); ++i) {

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <string>
 
-#include "command_list.h"
 #include "gl_device_impl.h"
 #include "loader.h"
 

@@ -5,7 +5,6 @@
 #include <string>
 #include <variant>
 
-#include "command_list.h"
 #include "formats.h"
 #include "gl_device_impl.h"
 #include "gl_util.h"

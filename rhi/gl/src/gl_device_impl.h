@@ -161,4 +161,9 @@ class GlDevice final : public Device {
 
 using common::findObject;
 
+// A command list is the shared recorder over the device's objects; execute.cpp translates what it recorded.
+using GlCommandList = common::DeviceCommandList<GlDevice>;
+using common::RecordedList;
+namespace cmd = common::cmd;
+
 }  // namespace dermis::rhi::gl

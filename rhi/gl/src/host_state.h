@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "command_list.h"
+#include "gl_device_impl.h"
 
 namespace dermis::rhi::gl {
 

@@ -96,19 +96,9 @@ Result<GLuint> GlDevice::linkProgram(std::initializer_list<const GlShader*> shad
 Result<PipelineHandle> GlDevice::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
   DERMIS_TRY(checkLost());
   const std::string name = "createGraphicsPipeline " + describe("pipeline", desc.debugName);
-  DERMIS_ASSIGN_OR_RETURN(
-      const GlShader* vertex,
-      common::stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
-  // A null fragment shader makes a depth-only pipeline (shadow maps).
-  const GlShader* fragment = nullptr;
-  if (!desc.fragmentShader.isNull()) {
-    DERMIS_ASSIGN_OR_RETURN(fragment, common::stageShader(*this, desc.fragmentShader, ShaderStage::Fragment,
-                                                          "fragmentShader", name));
-  }
-  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
-  DERMIS_TRY(common::checkVertexInput(desc, limits_, kLimitNames, name));
-  DERMIS_TRY(common::checkAttachmentFormats(desc, limits_, kLimitNames, name));
-  DERMIS_ASSIGN_OR_RETURN(const GLuint program, linkProgram({vertex, fragment}, desc.debugName));
+  DERMIS_ASSIGN_OR_RETURN(const auto shaders, common::checkGraphicsPipelineDesc(*this, desc, name));
+  DERMIS_ASSIGN_OR_RETURN(const GLuint program,
+                          linkProgram({shaders.vertex, shaders.fragment}, desc.debugName));
 
   GlPipeline pipeline;
   pipeline.program = program;
@@ -129,10 +119,7 @@ Result<PipelineHandle> GlDevice::createGraphicsPipeline(const GraphicsPipelineDe
 Result<PipelineHandle> GlDevice::createComputePipeline(const ComputePipelineDesc& desc) {
   DERMIS_TRY(checkLost());
   const std::string name = "createComputePipeline " + describe("pipeline", desc.debugName);
-  DERMIS_ASSIGN_OR_RETURN(
-      const GlShader* compute,
-      common::stageShader(*this, desc.computeShader, ShaderStage::Compute, "computeShader", name));
-  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
+  DERMIS_ASSIGN_OR_RETURN(const GlShader* compute, common::checkComputePipelineDesc(*this, desc, name));
   DERMIS_ASSIGN_OR_RETURN(const GLuint program, linkProgram({compute}, desc.debugName));
   GlPipeline pipeline;
   pipeline.compute = true;

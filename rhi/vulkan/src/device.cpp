@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "barriers.h"
-#include "command_list.h"
 #include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"

@@ -9,7 +9,6 @@
 #include <variant>
 
 #include "barriers.h"
-#include "command_list.h"
 #include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"

@@ -96,18 +96,9 @@ Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipeli
   DERMIS_TRY(checkLost());
   const std::string label = describe("pipeline", desc.debugName);
   const std::string name = "createGraphicsPipeline " + label;
-  DERMIS_ASSIGN_OR_RETURN(
-      const VulkanShader* vertex,
-      common::stageShader(*this, desc.vertexShader, ShaderStage::Vertex, "vertexShader", name));
-  // A null fragment shader makes a depth-only pipeline (shadow maps).
-  const VulkanShader* fragment = nullptr;
-  if (!desc.fragmentShader.isNull()) {
-    DERMIS_ASSIGN_OR_RETURN(fragment, common::stageShader(*this, desc.fragmentShader, ShaderStage::Fragment,
-                                                          "fragmentShader", name));
-  }
-  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
-  DERMIS_TRY(common::checkVertexInput(desc, limits_, kLimitNames, name));
-  DERMIS_TRY(common::checkAttachmentFormats(desc, limits_, kLimitNames, name));
+  DERMIS_ASSIGN_OR_RETURN(const auto shaders, common::checkGraphicsPipelineDesc(*this, desc, name));
+  const VulkanShader* vertex = shaders.vertex;
+  const VulkanShader* fragment = shaders.fragment;
   DERMIS_ASSIGN_OR_RETURN(LayoutPair layouts,
                           createLayouts(device_, allocator_, desc.bindings, false, label));
 
@@ -219,10 +210,7 @@ Result<PipelineHandle> VulkanDevice::createComputePipeline(const ComputePipeline
   DERMIS_TRY(checkLost());
   const std::string label = describe("pipeline", desc.debugName);
   const std::string name = "createComputePipeline " + label;
-  DERMIS_ASSIGN_OR_RETURN(
-      const VulkanShader* compute,
-      common::stageShader(*this, desc.computeShader, ShaderStage::Compute, "computeShader", name));
-  DERMIS_TRY(common::checkPipelineBindings(desc.bindings, limits_, kLimitNames, name));
+  DERMIS_ASSIGN_OR_RETURN(const VulkanShader* compute, common::checkComputePipelineDesc(*this, desc, name));
   DERMIS_ASSIGN_OR_RETURN(LayoutPair layouts, createLayouts(device_, allocator_, desc.bindings, true, label));
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,

@@ -135,18 +135,9 @@ Status VulkanDevice::writeTexture(TextureHandle handle, uint32_t mipLevel, std::
   DERMIS_ASSIGN_OR_RETURN(VulkanTexture * texture, findObject(*this, handle, "texture", "writeTexture"));
   const TextureDesc& desc = texture->desc;
   const std::string name = "writeTexture " + describe("texture", desc.debugName);
-  if (mipLevel >= desc.mipLevels)
-    return makeError(
-        ErrorCode::InvalidArgument, MessageId::TextureBadMip,
-        name + ": mip level " + std::to_string(mipLevel) + " of " + std::to_string(desc.mipLevels));
+  DERMIS_TRY(common::checkTextureUpload(desc, mipLevel, data.size(), name));
   const uint32_t width = mipExtent(desc.width, mipLevel);
   const uint32_t height = mipExtent(desc.height, mipLevel);
-  const uint64_t expected = textureLevelBytes(desc.format, width, height);
-  if (data.size() != expected)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureUploadSize,
-                     name + ": mip " + std::to_string(mipLevel) + " (" + std::to_string(width) + "x" +
-                         std::to_string(height) + " " + formatName(desc.format) + ") takes " +
-                         std::to_string(expected) + " bytes, got " + std::to_string(data.size()));
 
   DERMIS_ASSIGN_OR_RETURN(HostBuffer staging,
                           createHostBuffer(data.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, name));

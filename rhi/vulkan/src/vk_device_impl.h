@@ -208,4 +208,9 @@ class VulkanDevice final : public Device {
 
 using common::findObject;
 
+// A command list is the shared recorder over the device's objects; execute.cpp translates what it recorded.
+using VulkanCommandList = common::DeviceCommandList<VulkanDevice>;
+using common::RecordedList;
+namespace cmd = common::cmd;
+
 }  // namespace dermis::rhi::vulkan
