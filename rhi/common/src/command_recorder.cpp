@@ -22,6 +22,14 @@ uint32_t indexBytes(IndexType type) {
 
 }  // namespace
 
+PipelineInterface interfaceOf(const GraphicsPipelineDesc& desc) {
+  return {false, desc.vertexBuffers, desc.colorFormats, desc.depthFormat, desc.bindings, desc.debugName};
+}
+
+PipelineInterface interfaceOf(const ComputePipelineDesc& desc) {
+  return {true, {}, {}, Format::Undefined, desc.bindings, desc.debugName};
+}
+
 Status CommandRecorder::status() const {
   if (failed_) return error_;
   return okStatus();

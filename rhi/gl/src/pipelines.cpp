@@ -108,11 +108,7 @@ Result<PipelineHandle> GlDevice::createGraphicsPipeline(const GraphicsPipelineDe
   pipeline.raster = desc.raster;
   pipeline.depth = desc.depth;
   pipeline.blend = desc.blend;
-  pipeline.vertexBuffers = desc.vertexBuffers;
-  pipeline.colorFormats = desc.colorFormats;
-  pipeline.depthFormat = desc.depthFormat;
-  pipeline.bindings = desc.bindings;
-  pipeline.debugName = desc.debugName;
+  static_cast<common::PipelineInterface&>(pipeline) = common::interfaceOf(desc);
   return pipelines_.insert(std::move(pipeline));
 }
 
@@ -122,10 +118,8 @@ Result<PipelineHandle> GlDevice::createComputePipeline(const ComputePipelineDesc
   DERMIS_ASSIGN_OR_RETURN(const GlShader* compute, common::checkComputePipelineDesc(*this, desc, name));
   DERMIS_ASSIGN_OR_RETURN(const GLuint program, linkProgram({compute}, desc.debugName));
   GlPipeline pipeline;
-  pipeline.compute = true;
+  static_cast<common::PipelineInterface&>(pipeline) = common::interfaceOf(desc);
   pipeline.program = program;
-  pipeline.bindings = desc.bindings;
-  pipeline.debugName = desc.debugName;
   return pipelines_.insert(std::move(pipeline));
 }
 

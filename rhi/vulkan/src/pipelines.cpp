@@ -198,11 +198,7 @@ Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipeli
   debug_.name(device_, VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline.pipeline), desc.debugName);
   pipeline.layout = layouts.pipeline;
   pipeline.setLayout = layouts.set;
-  pipeline.vertexBuffers = desc.vertexBuffers;
-  pipeline.colorFormats = desc.colorFormats;
-  pipeline.depthFormat = desc.depthFormat;
-  pipeline.bindings = desc.bindings;
-  pipeline.debugName = desc.debugName;
+  static_cast<common::PipelineInterface&>(pipeline) = common::interfaceOf(desc);
   return pipelines_.insert(std::move(pipeline));
 }
 
@@ -222,7 +218,7 @@ Result<PipelineHandle> VulkanDevice::createComputePipeline(const ComputePipeline
                 nullptr};
   info.layout = layouts.pipeline;
   VulkanPipeline pipeline;
-  pipeline.compute = true;
+  static_cast<common::PipelineInterface&>(pipeline) = common::interfaceOf(desc);
   const VkResult result =
       vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, allocator_, &pipeline.pipeline);
   if (Status s = noteLoss(check(result, "vkCreateComputePipelines for " + label)); !s) {
@@ -233,8 +229,6 @@ Result<PipelineHandle> VulkanDevice::createComputePipeline(const ComputePipeline
   debug_.name(device_, VK_OBJECT_TYPE_PIPELINE, uint64_t(pipeline.pipeline), desc.debugName);
   pipeline.layout = layouts.pipeline;
   pipeline.setLayout = layouts.set;
-  pipeline.bindings = desc.bindings;
-  pipeline.debugName = desc.debugName;
   return pipelines_.insert(std::move(pipeline));
 }
 

@@ -25,6 +25,9 @@ struct PipelineInterface {
   std::vector<BindingSlot> bindings;
   std::string debugName;
 };
+// What recording checks of a pipeline, from the description it was created with.
+PipelineInterface interfaceOf(const GraphicsPipelineDesc& desc);
+PipelineInterface interfaceOf(const ComputePipelineDesc& desc);
 
 // What submit replays. Every handle the commands use is also listed, so submit can check (before running
 // anything) that nothing was destroyed between recording and submission.
