@@ -1,7 +1,12 @@
-# Unit tests of the RHI's core helpers and of the mock backend; no GPU needed.
+# Unit tests of the RHI's core helpers, of what the GL and Vulkan backends share (rhi/common) and of the mock
+# backend; no GPU needed.
 dermis_add_test(dermis_rhi_core_tests LABEL unit
   SOURCES rhi_core_test.cpp
   LIBRARIES dermis::rhi)
+
+dermis_add_test(dermis_rhi_common_tests LABEL unit
+  SOURCES command_recorder_test.cpp
+  LIBRARIES dermis::rhi_common)
 
 dermis_add_test(dermis_rhi_mock_tests LABEL unit
   SOURCES

@@ -1,6 +1,6 @@
 // Create-time checks of descriptions that hold for every backend alike; each backend then checks only what
-// its API adds (a format it cannot store, a format feature the device lacks). `name` starts every message
-// ("createTexture texture 'a'").
+// its API adds (a format it cannot store, a format feature the device lacks). Where a check takes `name`, it
+// starts every message ("createTexture texture 'a'").
 #pragma once
 
 #include <cstddef>
