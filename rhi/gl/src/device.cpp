@@ -131,6 +131,11 @@ void GlDevice::reportStale(const char* kind, bool wasIssued) const {
           "; nothing done");
 }
 
+Result<std::unique_ptr<CommandList>> GlDevice::createCommandList() {
+  DERMIS_TRY(checkLost());
+  return std::unique_ptr<CommandList>(std::make_unique<GlCommandList>(*this));
+}
+
 Status GlDevice::waitIdle() {
   DERMIS_TRY(checkLost());
   gl_.Finish();

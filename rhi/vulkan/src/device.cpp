@@ -261,6 +261,11 @@ void VulkanDevice::reportStale(const char* kind, bool wasIssued) const {
           "; nothing done");
 }
 
+Result<std::unique_ptr<CommandList>> VulkanDevice::createCommandList() {
+  DERMIS_TRY(checkLost());
+  return std::unique_ptr<CommandList>(std::make_unique<VulkanCommandList>(*this));
+}
+
 Status VulkanDevice::waitIdle() {
   DERMIS_TRY(checkLost());
   return retireFinished(true);

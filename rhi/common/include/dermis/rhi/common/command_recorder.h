@@ -1,21 +1,33 @@
-// Command recording for the Vulkan backend. Recording touches no Vulkan object: it checks each command
-// against the device's objects and limits, keeps the first error, and stores the command as plain data for
-// the executor.
+// Command recording shared by the GL and Vulkan backends. Recording touches no API object: it checks each
+// command against the device's objects and limits, keeps the first error, and stores the command as plain
+// data (commands.h) for the backend's executor, which only translates it.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
-#include "commands.h"
 #include "dermis/rhi/command_list.h"
+#include "dermis/rhi/common/commands.h"
+#include "dermis/rhi/common/device_limits.h"
 
-namespace dermis::rhi::vulkan {
+namespace dermis::rhi::common {
 
-class VulkanDevice;
-struct VulkanPipeline;
+// What recording reads of a pipeline; each backend's pipeline object extends it with its API objects.
+struct PipelineInterface {
+  bool compute = false;
+  std::vector<VertexBufferLayout> vertexBuffers;
+  std::vector<Format> colorFormats;
+  Format depthFormat = Format::Undefined;
+  std::vector<BindingSlot> bindings;
+  std::string debugName;
+};
+// What recording checks of a pipeline, from the description it was created with.
+PipelineInterface interfaceOf(const GraphicsPipelineDesc& desc);
+PipelineInterface interfaceOf(const ComputePipelineDesc& desc);
 
 // What submit replays. Every handle the commands use is also listed, so submit can check (before running
 // anything) that nothing was destroyed between recording and submission.
@@ -33,9 +45,10 @@ struct RecordedList {
   std::vector<QueryPoolHandle> queryPools;
 };
 
-class VulkanCommandList final : public CommandList {
+class CommandRecorder : public CommandList {
  public:
-  explicit VulkanCommandList(VulkanDevice& device) : device_(device) {}
+  // `limits` and `names` belong to the device, which outlives its lists.
+  CommandRecorder(const DeviceLimits& limits, const LimitNames& names) : limits_(limits), names_(names) {}
 
   Status status() const override;
 
@@ -75,11 +88,19 @@ class VulkanCommandList final : public CommandList {
   void endDebugLabel() override;
 
   // -- for Device::submit --
-  VulkanDevice& device() const { return device_; }
-  // Ends recording: returns the first recording error, or an error for a pass or label still open, or for a
-  // list submitted before. After this the list is spent, whatever the outcome.
+  // Ends recording: returns the first recording error, or an error for a pass or label still open, for a
+  // list submitted before, or for an object the list uses that was destroyed since it was recorded. After
+  // this the list is spent, whatever the outcome.
   Status seal();
   const RecordedList& recorded() const { return recorded_; }
+
+ protected:
+  // The device's live objects as recording sees them; null (or no count) for null or stale handles.
+  virtual const BufferDesc* findBuffer(BufferHandle handle) const = 0;
+  virtual const TextureDesc* findTexture(TextureHandle handle) const = 0;
+  virtual bool hasSampler(SamplerHandle handle) const = 0;
+  virtual const PipelineInterface* findPipeline(PipelineHandle handle) const = 0;
+  virtual std::optional<uint32_t> timestampCount(QueryPoolHandle handle) const = 0;
 
  private:
   struct PassState {
@@ -93,11 +114,18 @@ class VulkanCommandList final : public CommandList {
     TextureHandle texture;  // sampled textures, to catch feedback loops with the pass's attachments
   };
 
+  const BufferDesc* find(BufferHandle h) const { return findBuffer(h); }
+  const TextureDesc* find(TextureHandle h) const { return findTexture(h); }
+  bool find(SamplerHandle h) const { return hasSampler(h); }
+  const PipelineInterface* find(PipelineHandle h) const { return findPipeline(h); }
+  std::optional<uint32_t> find(QueryPoolHandle h) const { return timestampCount(h); }
+
   bool recording() const { return !failed_ && !sealed_; }
   void fail(ErrorCode code, MessageId id, std::string message);
-  // The live object, recorded for the submit-time check; otherwise fails with CmdUseAfterDestroy.
+  // What find() knows of the live object, recorded for the submit-time check; otherwise fails with
+  // CmdUseAfterDestroy.
   template <class HandleT>
-  auto* use(HandleT handle, const char* kind, const char* call);
+  auto use(HandleT handle, const char* kind, const char* call);
   void remember(BufferHandle h) { rememberIn(recorded_.buffers, h); }
   void remember(TextureHandle h) { rememberIn(recorded_.textures, h); }
   void remember(SamplerHandle h) { rememberIn(recorded_.samplers, h); }
@@ -107,17 +135,21 @@ class VulkanCommandList final : public CommandList {
   static void rememberIn(std::vector<HandleT>& list, HandleT h) {
     if (list.empty() || list.back() != h) list.push_back(h);
   }
+  // Resources may be destroyed between recording and submit; nothing runs if any of them was.
+  template <class HandleT>
+  Status checkLive(const std::vector<HandleT>& handles, const char* kind) const;
 
   bool checkBindingNumber(BindingType type, uint32_t binding, const char* call);
   void bindBufferRange(BindingType type, uint32_t binding, BufferHandle buffer, uint64_t offset,
                        uint64_t size, const char* call);
   bool checkNotInPass(const char* call);
   // The bound pipeline, when it is of the right kind and its bindings and vertex buffers are all present.
-  const VulkanPipeline* pipelineFor(bool compute, const char* call);
-  bool checkBindings(const VulkanPipeline& pipeline, const char* call);
-  bool checkDrawTargets(const VulkanPipeline& pipeline, const char* call);
+  const PipelineInterface* pipelineFor(bool compute, const char* call);
+  bool checkBindings(const PipelineInterface& pipeline, const char* call);
+  bool checkDrawTargets(const PipelineInterface& pipeline, const char* call);
 
-  VulkanDevice& device_;
+  const DeviceLimits& limits_;
+  const LimitNames& names_;
   RecordedList recorded_;
   Error error_;
   bool failed_ = false;
@@ -131,4 +163,37 @@ class VulkanCommandList final : public CommandList {
   uint32_t labelDepth_ = 0;
 };
 
-}  // namespace dermis::rhi::vulkan
+// A backend's command list: the recorder over DeviceT's objects. DeviceT provides limits(), kLimitNames and
+// object(handle) for each handle type (null when not live); its buffers and textures keep their `desc`, its
+// pipelines derive from PipelineInterface, and its timestamp pools report size().
+template <class DeviceT>
+class DeviceCommandList final : public CommandRecorder {
+ public:
+  explicit DeviceCommandList(DeviceT& device)
+      : CommandRecorder(device.limits(), DeviceT::kLimitNames), device_(device) {}
+
+  DeviceT& device() const { return device_; }
+
+ private:
+  const BufferDesc* findBuffer(BufferHandle handle) const override {
+    const auto* buffer = device_.object(handle);
+    return buffer ? &buffer->desc : nullptr;
+  }
+  const TextureDesc* findTexture(TextureHandle handle) const override {
+    const auto* texture = device_.object(handle);
+    return texture ? &texture->desc : nullptr;
+  }
+  bool hasSampler(SamplerHandle handle) const override { return device_.object(handle) != nullptr; }
+  const PipelineInterface* findPipeline(PipelineHandle handle) const override {
+    return device_.object(handle);
+  }
+  std::optional<uint32_t> timestampCount(QueryPoolHandle handle) const override {
+    const auto* pool = device_.object(handle);
+    if (!pool) return std::nullopt;
+    return pool->size();
+  }
+
+  DeviceT& device_;
+};
+
+}  // namespace dermis::rhi::common
