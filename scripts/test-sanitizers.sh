@@ -15,18 +15,14 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "$(nproc)"
 
-# Mesa's EGL/GLX vendor libraries and its DRI driver (llvmpipe) are dlopen'ed by libglvnd and dlclose'd when
-# the last context goes. LeakSanitizer runs at exit, after that, so the stacks of what Mesa allocated point
-# into unmapped code: unresolvable "<unknown module>" frames that no suppression can name. Preloading them
-# keeps them mapped for the whole process, so every frame resolves and a Dermis leak is told from a Mesa one.
-# libasan must still come first in the initial library list.
-multiarch=$(gcc -print-multiarch)
-mesa=()
-for lib in "/usr/lib/$multiarch/libEGL_mesa.so.0" "/usr/lib/$multiarch/libGLX_mesa.so.0" \
-           "/usr/lib/$multiarch/dri/swrast_dri.so"; do
-  [ -e "$lib" ] && mesa+=("$lib")
-done
-export LD_PRELOAD="$(gcc -print-file-name=libasan.so) ${mesa[*]}"
+# Libraries that loaders dlopen and dlclose before the exit-time leak check (Mesa's EGL/GLX vendor libraries
+# and DRI driver via libglvnd, lavapipe and the validation layer via the Vulkan loader) would leave frames that
+# print as "<unknown module>" and cannot be suppressed by name. A preloaded dlclose that keeps every library
+# mapped (scripts/lsan-keep-libraries-mapped.c says why that rather than preloading each library) makes them
+# resolve, so a Dermis leak is told from a driver's. libasan must still come first in the initial library list.
+keep_mapped=$build/lsan-keep-libraries-mapped.so
+cc -shared -fPIC -O2 -Wall -Wextra -Werror -o "$keep_mapped" "$root/scripts/lsan-keep-libraries-mapped.c"
+export LD_PRELOAD="$(gcc -print-file-name=libasan.so) $keep_mapped"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Leaks inside Mesa itself (named by library below, with why) are not ours to fix; nothing else is suppressed.
