@@ -470,7 +470,8 @@ TEST_F(Fixture, ToneMappedSrgbMatchesCpuReference) {
   render(pass, in);
   auto pixels = readTexture(*gl.device, colorSrgb.get(), kWidth, kHeight, rhi::Format::RGBA8_SRGB);
   ASSERT_TRUE(pixels.ok());
-  test::RefScene refs = refScene(refMaterial(gpu, material), cfg);
+  const test::RefMaterial refMat = refMaterial(gpu, material);  // named: RefScene only points at it
+  test::RefScene refs = refScene(refMat, cfg);
   refs.exposure = 1.6;
   expectMatch(compare(*pixels, test::referenceFinal(refs), 0.0f, srgbEncoded), 0.5 / 255.0 + 2.5e-3,
               "tone-mapped");
