@@ -17,13 +17,14 @@ cmake --build "$build" -j "$(nproc)"
 
 # Libraries that loaders dlopen and dlclose before the exit-time leak check (Mesa's EGL/GLX vendor libraries
 # and DRI driver via libglvnd, lavapipe and the validation layer via the Vulkan loader) would leave frames that
-# print as "<unknown module>" and cannot be suppressed by name. A preloaded dlclose that keeps every library
-# mapped (scripts/lsan-keep-libraries-mapped.c says why that rather than preloading each library) makes them
-# resolve, so a Dermis leak is told from a driver's. libasan must still come first in the initial library list.
+# print as "<unknown module>" and cannot be suppressed by name; their globals are no longer scanned either, so
+# what only they pointed at shows up as leaked. A preloaded dlclose that keeps every library mapped makes the
+# frames resolve and the globals count. scripts/lsan-keep-libraries-mapped.c says why that rather than
+# preloading each library, and why libasan is not preloaded with it (hence verify_asan_link_order=0).
 keep_mapped=$build/lsan-keep-libraries-mapped.so
 cc -shared -fPIC -O2 -Wall -Wextra -Werror -o "$keep_mapped" "$root/scripts/lsan-keep-libraries-mapped.c"
-export LD_PRELOAD="$(gcc -print-file-name=libasan.so) $keep_mapped"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0
+export LD_PRELOAD=$keep_mapped
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0:verify_asan_link_order=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Leaks inside Mesa itself (named by library below, with why) are not ours to fix; nothing else is suppressed.
 export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions=0
