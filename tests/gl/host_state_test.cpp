@@ -102,6 +102,12 @@ HostObjects createHostObjects(const GladGLContext& gl) {
 }
 
 void deleteHostObjects(const GladGLContext& gl, const HostObjects& o) {
+  // Program and pipeline unbound first, in this order. Mesa (22.3) skips glBindProgramPipeline(0) while a
+  // glUseProgram program is current (its "same pipeline" early-out compares with that program's pipeline
+  // name, 0), so glDeleteProgramPipelines on the bound pipeline leaves it referenced as the current pipeline,
+  // and it leaks when the context is destroyed (LeakSanitizer: 192 bytes from glCreateProgramPipelines).
+  gl.UseProgram(0);
+  gl.BindProgramPipeline(0);
   gl.DeleteBuffers(GLsizei(o.buffers.size()), o.buffers.data());
   gl.DeleteTextures(GLsizei(o.textures.size()), o.textures.data());
   for (GLuint t : {o.cube, o.colorTarget, o.depthTarget}) gl.DeleteTextures(1, &t);
