@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the whole test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc, -O1 -g) into build-asan
-# and runs it. Any ASan report, UB (-fno-sanitize-recover: the first one fails its test) or leak fails the run.
+# and runs all of it. Any ASan report, UB (-fno-sanitize-recover: the first one fails its test) or leak fails
+# the run.
 # CI runs it from scripts/test.sh. Extra arguments go to ctest (e.g. -L gl, -R Blur).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,13 +27,8 @@ cc -shared -fPIC -O2 -Wall -Wextra -Werror -o "$keep_mapped" "$root/scripts/lsan
 export LD_PRELOAD=$keep_mapped
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0:verify_asan_link_order=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Leaks inside Mesa itself (named by library below, with why) are not ours to fix; nothing else is suppressed.
+# Leaks inside third-party drivers (named in that file, each with why) are not ours to fix; nothing else is
+# suppressed.
 export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions=0
-# Gated labels: unit and stability (clean under ASan+UBSan). Not yet gated, each with what it reports
-# (docs/robustness.md): gl — a stack-use-after-scope in the final pass test's CPU reference
-# (tests/plugin/final_reference.cpp) and a 192-byte leak inside swrast_dri in HostState; vulkan and view —
-# leaks whose stacks lie in libraries the Vulkan loader / GLX dlclose'd, which preloading Mesa's GL libraries
-# does not cover. Pass labels yourself (e.g. -L gl) to run those.
-labels=(-L "unit|stability")
-(($#)) && labels=()
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 "${labels[@]}" "$@"
+# The whole suite, every label (unit, gl, vulkan, view, slow, stability); docs/robustness.md has the counts.
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 "$@"
