@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the whole test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc, -O1 -g) into build-asan
-# and runs it. Any ASan report, UB (-fno-sanitize-recover: the first one fails its test) or leak fails the run.
+# and runs all of it. Any ASan report, UB (-fno-sanitize-recover: the first one fails its test) or leak fails
+# the run.
 # CI runs it from scripts/test.sh. Extra arguments go to ctest (e.g. -L gl, -R Blur).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,28 +16,19 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "$(nproc)"
 
-# Mesa's EGL/GLX vendor libraries and its DRI driver (llvmpipe) are dlopen'ed by libglvnd and dlclose'd when
-# the last context goes. LeakSanitizer runs at exit, after that, so the stacks of what Mesa allocated point
-# into unmapped code: unresolvable "<unknown module>" frames that no suppression can name. Preloading them
-# keeps them mapped for the whole process, so every frame resolves and a Dermis leak is told from a Mesa one.
-# libasan must still come first in the initial library list.
-multiarch=$(gcc -print-multiarch)
-mesa=()
-for lib in "/usr/lib/$multiarch/libEGL_mesa.so.0" "/usr/lib/$multiarch/libGLX_mesa.so.0" \
-           "/usr/lib/$multiarch/dri/swrast_dri.so"; do
-  [ -e "$lib" ] && mesa+=("$lib")
-done
-export LD_PRELOAD="$(gcc -print-file-name=libasan.so) ${mesa[*]}"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0
+# Libraries that loaders dlopen and dlclose before the exit-time leak check (Mesa's EGL/GLX vendor libraries
+# and DRI driver via libglvnd, lavapipe and the validation layer via the Vulkan loader) would leave frames that
+# print as "<unknown module>" and cannot be suppressed by name; their globals are no longer scanned either, so
+# what only they pointed at shows up as leaked. A preloaded dlclose that keeps every library mapped makes the
+# frames resolve and the globals count. scripts/lsan-keep-libraries-mapped.c says why that rather than
+# preloading each library, and why libasan is not preloaded with it (hence verify_asan_link_order=0).
+keep_mapped=$build/lsan-keep-libraries-mapped.so
+cc -shared -fPIC -O2 -Wall -Wextra -Werror -o "$keep_mapped" "$root/scripts/lsan-keep-libraries-mapped.c"
+export LD_PRELOAD=$keep_mapped
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_init_order=1:detect_stack_use_after_return=0:verify_asan_link_order=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Leaks inside Mesa itself (named by library below, with why) are not ours to fix; nothing else is suppressed.
+# Leaks inside third-party drivers (named in that file, each with why) are not ours to fix; nothing else is
+# suppressed.
 export LSAN_OPTIONS=suppressions=$root/scripts/lsan-mesa.supp:print_suppressions=0
-# Gated labels: unit and stability (clean under ASan+UBSan). Not yet gated, each with what it reports
-# (docs/robustness.md): gl — a stack-use-after-scope in the final pass test's CPU reference
-# (tests/plugin/final_reference.cpp) and a 192-byte leak inside swrast_dri in HostState; vulkan and view —
-# leaks whose stacks lie in libraries the Vulkan loader / GLX dlclose'd, which preloading Mesa's GL libraries
-# does not cover. Pass labels yourself (e.g. -L gl) to run those. The stability cases over Vulkan carry both
-# labels (stability, vulkan) and stay out of the gate with the vulkan ones (-LE vulkan).
-labels=(-L "unit|stability" -LE vulkan)
-(($#)) && labels=()
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 "${labels[@]}" "$@"
+# The whole suite, every label (unit, gl, vulkan, view, slow, stability); docs/robustness.md has the counts.
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200 "$@"
