@@ -21,12 +21,25 @@ double scaledErfc(double x) {
   return (1.0 - inv2 + 3.0 * inv2 * inv2) / (x * std::sqrt(kPi));
 }
 
-// ∫ R w dA of one Burley channel with w = exp(-r^2 / 2 tau^2):
-//   (1 / 4d) ∫0^inf (e^{-r/d} + e^{-r/3d}) e^{-r^2 / 2 tau^2} dr,
-// with ∫0^inf e^{-a r} e^{-r^2 / 2 tau^2} dr = tau sqrt(pi / 2) erfcx(a tau / sqrt 2).
-double burleyNearEnergy(double d, double tau) {
-  auto term = [tau](double a) { return tau * std::sqrt(kPi / 2.0) * scaledErfc(a * tau / std::sqrt(2.0)); };
-  return (term(1.0 / d) + term(1.0 / (3.0 * d))) / (4.0 * d);
+// The near part R w of one Burley channel, w = exp(-r^2 / 2 tau^2), R = (e^{-r/d} + e^{-r/3d}) / (8 pi d r):
+//   energy  ∫ R w dA = (1 / 4d) sum_a I0(a),
+//   per-axis second moment ∫ x^2 R w dA = (1 / 8d) sum_a I2(a), a in {1/d, 1/3d},
+// with In(a) = ∫0^inf r^n e^{-a r} e^{-r^2 / 2 tau^2} dr: I0 = tau sqrt(pi / 2) erfcx(a tau / sqrt 2), and by
+// parts I1 = tau^2 (1 - a I0), I2 = tau^2 (I0 - a I1).
+struct NearPart {
+  double energy = 0.0;
+  double moment = 0.0;
+};
+NearPart burleyNearPart(double d, double tau) {
+  NearPart part;
+  for (double a : {1.0 / d, 1.0 / (3.0 * d)}) {
+    const double i0 = tau * std::sqrt(kPi / 2.0) * scaledErfc(a * tau / std::sqrt(2.0));
+    const double i1 = tau * tau * (1.0 - a * i0);
+    const double i2 = tau * tau * (i0 - a * i1);
+    part.energy += i0 / (4.0 * d);
+    part.moment += i2 / (8.0 * d);
+  }
+  return part;
 }
 
 Error settingsError(std::string message) {
@@ -52,19 +65,33 @@ Result<SurfaceConvolution> SurfaceConvolution::create(const DiffusionProfile& pr
   c.profile_ = profile;
   const glm::dvec3 radius = profile.radiusHolding(cutoffFraction);
   c.cutoff_ = std::max({radius.x, radius.y, radius.z});
+  // The local part (unresolved Gaussians, Burley's near part) has weight W and per-axis second moment m per
+  // channel. Applied as W E(x) it drops m / 2 laplacian(E), which at 1 mm spacing is most of red's blur
+  // (every six-Gaussian term but the widest is unresolved). It is applied as (W - b) E(x) + b (G_s * E)(x)
+  // instead, G_s the narrowest resolvable Gaussian (s = (kResolvedSigmaOverSpacing h)^2) and b = m / s: the
+  // same energy and second moment, so the error falls to fourth order. m < W s, so W - b > 0.
+  const double resolvedSigma = kResolvedSigmaOverSpacing * spacingMm;
+  c.moment_.varianceMm2 = resolvedSigma * resolvedSigma;
+  glm::dvec3 moment(0.0);
   if (profile.kind == ProfileKind::BurleyNormalized) {
     for (int ch = 0; ch < 3; ++ch) {
-      c.nearWidth_[ch] = kResolvedSigmaOverSpacing * spacingMm;
-      c.localWeight_[ch] = burleyNearEnergy(profile.shapeDistanceMm[ch], c.nearWidth_[ch]);
+      c.nearWidth_[ch] = resolvedSigma;
+      const NearPart near = burleyNearPart(profile.shapeDistanceMm[ch], c.nearWidth_[ch]);
+      c.localWeight_[ch] = near.energy;
+      moment[ch] = near.moment;
     }
   } else {
     for (const GaussianTerm& g : profile.gaussians) {
-      if (std::sqrt(g.varianceMm2) >= kResolvedSigmaOverSpacing * spacingMm)
+      if (std::sqrt(g.varianceMm2) >= resolvedSigma) {
         c.resolved_.push_back(g);
-      else
+      } else {
         c.localWeight_ += g.weight;
+        moment += g.weight * g.varianceMm2;
+      }
     }
   }
+  c.moment_.weight = moment / c.moment_.varianceMm2;
+  c.localWeight_ -= c.moment_.weight;
 
   glm::dvec3 lo(1e300), hi(-1e300);
   for (const glm::dvec3& p : samples.positionsMm) {
@@ -106,18 +133,18 @@ Result<SurfaceConvolution> SurfaceConvolution::create(const DiffusionProfile& pr
 }
 
 glm::dvec3 SurfaceConvolution::kernel(double d2) const {
+  auto gaussian = [d2](const GaussianTerm& g) {
+    const double x = d2 / (2.0 * g.varianceMm2);
+    return x < kGaussianTail ? g.weight * (std::exp(-x) / (2.0 * kPi * g.varianceMm2)) : glm::dvec3(0.0);
+  };
+  glm::dvec3 value = gaussian(moment_);
   if (profile_.kind == ProfileKind::BurleyNormalized) {
-    if (d2 == 0.0) return glm::dvec3(0.0);  // R (1 - w) vanishes at 0
+    if (d2 == 0.0) return value;  // R (1 - w) vanishes at 0
     const glm::dvec3 r = profile_.evaluate(std::sqrt(d2));
-    glm::dvec3 value;
-    for (int c = 0; c < 3; ++c) value[c] = r[c] * -std::expm1(-d2 / (2.0 * nearWidth_[c] * nearWidth_[c]));
+    for (int c = 0; c < 3; ++c) value[c] += r[c] * -std::expm1(-d2 / (2.0 * nearWidth_[c] * nearWidth_[c]));
     return value;
   }
-  glm::dvec3 value(0.0);
-  for (const GaussianTerm& g : resolved_) {
-    const double x = d2 / (2.0 * g.varianceMm2);
-    if (x < kGaussianTail) value += g.weight * (std::exp(-x) / (2.0 * kPi * g.varianceMm2));
-  }
+  for (const GaussianTerm& g : resolved_) value += gaussian(g);
   return value;
 }
 
@@ -148,10 +175,14 @@ glm::dvec3 SurfaceConvolution::exitance(const glm::dvec3& x, const glm::dvec3& i
 glm::dvec3 SurfaceConvolution::planeResponse() const {
   // The far part R (1 - w) is summed within the cut-off only; w's own tail beyond it (e^{-rc^2 / 2 tau^2}) is
   // below double rounding for any cut-off the tests and tools use.
-  if (profile_.kind == ProfileKind::BurleyNormalized) return profile_.energyWithin(cutoff_);
-  glm::dvec3 response = localWeight_;
-  for (const GaussianTerm& g : resolved_)
-    response += g.weight * -std::expm1(-cutoff_ * cutoff_ / (2.0 * g.varianceMm2));
+  auto within = [this](const GaussianTerm& g) {
+    return g.weight * -std::expm1(-cutoff_ * cutoff_ / (2.0 * g.varianceMm2));
+  };
+  // The moment term replaces part of the local weight: what it loses past the cut-off is lost here too.
+  const glm::dvec3 momentLoss = moment_.weight - within(moment_);
+  if (profile_.kind == ProfileKind::BurleyNormalized) return profile_.energyWithin(cutoff_) - momentLoss;
+  glm::dvec3 response = localWeight_ + within(moment_);
+  for (const GaussianTerm& g : resolved_) response += within(g);
   return response;
 }
 

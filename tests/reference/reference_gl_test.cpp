@@ -93,7 +93,7 @@ TEST_F(ReferenceGl, ErrorFallsWithTapsAndResolution) {
     const double slack = c == 2 ? 1.02 : 1.0;
     EXPECT_LT(moreTaps.interior[c], coarse.interior[c] * slack);
     EXPECT_LT(fine.interior[c], moreTaps.interior[c] * slack);
-    // The fine setting's stated tolerance: 1 % relative RMSE in chart interiors (0.22 % measured in red).
+    // The fine setting's stated tolerance: 1 % relative RMSE in chart interiors (0.20 % measured in red).
     EXPECT_LT(fine.interior[c], 0.01);
     // The blur neither creates nor absorbs light (to 2 %), and the reference loses little beyond the cut-off.
     EXPECT_NEAR(fine.energyRatio[c], 1.0, 0.02);

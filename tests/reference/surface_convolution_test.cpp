@@ -1,6 +1,7 @@
 // The CPU reference's quadrature: a plane under constant irradiance returns irradiance x the profile's
 // energy within the cut-off, a point-like spot gives the profile back, and the samples partition the area.
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include <gtest/gtest.h>
@@ -70,7 +71,7 @@ void expectPlaneResponse(const DiffusionProfile& profile, double spacingMm, doub
 }
 
 TEST(SurfaceConvolution, ConstantIrradianceOnAPlaneSixGaussian) {
-  // 0.08 mm spacing: the narrowest Gaussian (sigma 0.08 mm) is applied to E(x) directly, the others summed
+  // 0.08 mm spacing: the narrowest Gaussian (sigma 0.08 mm) goes through the local rule, the others summed
   // over a lattice of 0.057 mm legs.
   expectPlaneResponse(DiffusionProfile::sixGaussianSkin(), 0.08, 1e-6);
 }
@@ -80,6 +81,62 @@ TEST(SurfaceConvolution, ConstantIrradianceOnAPlaneBurley) {
   // a cone at x and, for blue (d = 0.067 mm), an exponential barely resolved by 0.057 mm legs: 1e-4 measured,
   // 3e-4 allowed. The six-Gaussian profile meets 1e-6.
   expectPlaneResponse(DiffusionProfile::burleySkin(), 0.08, 3e-4);
+}
+
+// Irradiance 1 + A cos(k x) on a plane: each Gaussian term of variance v passes the cosine scaled by
+// exp(-k^2 v / 2), Burley's profile by its Hankel transform (1/4) (1 / sqrt(1 + k^2 d^2) + 3 / sqrt(1 +
+// 9 k^2 d^2)). Catches an unresolved part applied as its weight times E(x) alone, which passes the cosine
+// unattenuated (the reference under-blurred so before; measured differences in each test's comment).
+glm::dvec3 cosineGain(const DiffusionProfile& profile, double k) {
+  glm::dvec3 gain(0.0);
+  if (profile.kind == ProfileKind::BurleyNormalized) {
+    for (int c = 0; c < 3; ++c) {
+      const double kd = k * profile.shapeDistanceMm[c];
+      gain[c] = 0.25 * (1.0 / std::sqrt(1.0 + kd * kd) + 3.0 / std::sqrt(1.0 + 9.0 * kd * kd));
+    }
+    return gain;
+  }
+  for (const GaussianTerm& g : profile.gaussians) gain += g.weight * std::exp(-k * k * g.varianceMm2 / 2.0);
+  return gain;
+}
+
+void expectCosineResponse(const DiffusionProfile& profile, double spacingMm, double wavelengthMm,
+                          double tolerance) {
+  const double cutoffFraction = 0.9999, amplitude = 0.5, k = 2.0 * std::numbers::pi / wavelengthMm;
+  const glm::dvec3 radius = profile.radiusHolding(cutoffFraction);
+  const double cutoff = std::max({radius.x, radius.y, radius.z});
+  const double size = 2.0 * (cutoff + wavelengthMm) + 1.0;  // every test point's cut-off disc on the plane
+  const SurfaceSamples samples = planeSamples(size, uint32_t(std::ceil(size / 0.5)), spacingMm);
+  std::vector<glm::dvec3> e(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i)
+    e[i] = glm::dvec3(1.0 + amplitude * std::cos(k * samples.positionsMm[i].x));
+  auto convolution = SurfaceConvolution::create(profile, samples, e, spacingMm, cutoffFraction);
+  ASSERT_TRUE(convolution.ok()) << convolution.error().describe();
+  const glm::dvec3 gain = cosineGain(profile, k);
+  for (const double x : {0.0, 0.37, 0.25 * wavelengthMm, 0.5 * wavelengthMm + 0.11}) {
+    const glm::dvec3 m =
+        convolution->exitance(glm::dvec3(x, 0.0, 0.0), glm::dvec3(1.0 + amplitude * std::cos(k * x)));
+    const glm::dvec3 expected = convolution->planeResponse() + amplitude * std::cos(k * x) * gain;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(m[c], expected[c], tolerance)
+          << profile.name() << " channel " << c << " at x " << x << " spacing " << spacingMm;
+  }
+}
+
+TEST(SurfaceConvolution, CosineIrradianceOnAPlaneSixGaussian) {
+  // 0.5 mm spacing sums only the two widest terms (sigma 1.41, 2.72 mm), 1 mm (the sweep's) only the widest:
+  // the rest goes through the local rule. Its fourth-order error, (1 / 2) sum w (k^2 v / 2)^2 less the
+  // moment term's, is 5e-4 at 0.5 mm and a 10 mm wavelength, 1e-3 at 1 mm and 20 mm (red); W E(x) alone
+  // would be off by 0.0087 and 0.019.
+  expectCosineResponse(DiffusionProfile::sixGaussianSkin(), 0.5, 10.0, 1.5e-3);
+  expectCosineResponse(DiffusionProfile::sixGaussianSkin(), 1.0, 20.0, 1.5e-3);
+}
+
+TEST(SurfaceConvolution, CosineIrradianceOnAPlaneBurley) {
+  // The near part (tau = 2 x spacing) applied as its energy times E(x) alone: off by up to 0.009 at 0.08 mm
+  // spacing and a 2 mm wavelength.
+  expectCosineResponse(DiffusionProfile::burleySkin(), 0.08, 2.0, 1.5e-3);
+  expectCosineResponse(DiffusionProfile::burleySkin(), 0.25, 10.0, 1.5e-3);
 }
 
 // A spot of irradiance 1 over a disc of radius s = 0.02 mm: at distance r >> s, M(r) = P R(r) with P the
