@@ -28,8 +28,13 @@
 namespace dermis {
 
 inline constexpr float kSubTexelSigma = 0.25f;  // texels
-// Separable kernels place their 1D taps evenly over +-kSeparableExtentSigmas sigma.
+// Separable kernels place their 1D taps evenly over +-kSeparableExtentSigmas sigma with weights
+// exp(-x^2 / 2), except at 3 taps: there the 3-point Gauss-Hermite rule (nodes 0, +-sqrt(3) sigma, weights
+// 4 : 1, i.e. 2/3 and 1/6) keeps the Gaussian's variance, which taps at 0 and +-3 sigma (weights 1, 0.011)
+// cut to 0.19 sigma^2. gaussian_blur.glsl's DERMIS_GAUSS_HERMITE_3_* are these.
 inline constexpr float kSeparableExtentSigmas = 3.0f;
+inline constexpr float kGaussHermite3Node = 1.7320508f;  // sqrt(3), sigmas
+inline constexpr float kGaussHermite3CentreWeight = 4.0f;
 inline constexpr uint32_t kMinGaussianTaps = 3, kMaxGaussianTaps = 31;
 // The dilation band (texels past the charts) follows the kernel's reach at the finest texel, capped here:
 // taps past the band land on uncovered texels, which every kernel drops.
@@ -57,6 +62,7 @@ struct SeparableKernel {
   glm::vec3 identityWeight{0.0f};   // weight of the unblurred light (sub-texel Gaussians)
   std::vector<GaussianStep> steps;  // at least one (a zero-sigma, zero-weight step when all are sub-texel)
   glm::vec3 supportMm{0.0f};        // per channel: kSeparableExtentSigmas x the widest cumulative sigma
+                                    // (an upper bound at 3 taps, whose outer nodes sit at sqrt(3) sigma)
 };
 // `finestMmPerTexel`: the smallest millimetres per texel of the character (> 0), which decides which
 // Gaussians are sub-texel. `kernel` is one of the separable ones.

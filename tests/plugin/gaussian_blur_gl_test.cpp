@@ -199,7 +199,8 @@ TEST_F(GaussianBlurGl, SixGaussianFitConservesEnergyWithASubTexelGaussian) {
 
 // A one-texel spot gives the profile back: the response's second moment (mm²) is 2 x the kernel's variance
 // per axis, summed over the steps' cumulative variances with their weights, within the quadrature and
-// bilinear error, and its sum is the spot's.
+// bilinear error, and its sum is the spot's. At 3 taps too (Gauss-Hermite): taps at 0 and +-3 sigma would
+// give 0.19 x the variance.
 TEST_F(GaussianBlurGl, PointSpotGivesTheKernelsVarianceBack) {
   constexpr uint32_t kSize = 257, kCentre = 128;  // red's widest reach, 3 x 2.72 mm, is 82 texels
   constexpr float kMmPerTexel = 0.1f;
@@ -208,34 +209,38 @@ TEST_F(GaussianBlurGl, PointSpotGivesTheKernelsVarianceBack) {
   for (int c = 0; c < 3; ++c) rgba[(size_t(kCentre) * kSize + kCentre) * 4 + size_t(c)] = 1.0f;
   rhi::OwnedTexture source = createTexture(kSize, kSize, rgba, "spot");
   rhi::OwnedTexture stretch = constantStretch(kSize, kSize, kMmPerTexel);
-  for (BlurKernel kind : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian}) {
-    const DiffusionProfile profile = DiffusionProfile::sixGaussianSkin();
-    const SeparableKernel kernel = kernelFor(profile, kind, kMmPerTexel);
-    const TexturePixels out = run(source.get(), stretch.get(), kSize, kSize, kernel, 9);
-    for (int c = 0; c < 3; ++c) {
-      double expected = 0.0, cumulative = 0.0;
-      for (const GaussianStep& step : kernel.steps) {
-        cumulative += double(step.sigmaMm[c]) * step.sigmaMm[c];
-        expected += step.weight[c] * 2.0 * cumulative;
-      }
-      double total = 0.0, moment = 0.0;
-      for (uint32_t y = 0; y < kSize; ++y) {
-        for (uint32_t x = 0; x < kSize; ++x) {
-          const double value = out.values[(size_t(y) * kSize + x) * 4 + size_t(c)];
-          const double dx = (double(x) - kCentre) * kMmPerTexel, dy = (double(y) - kCentre) * kMmPerTexel;
-          total += value;
-          moment += value * (dx * dx + dy * dy);
+  for (uint32_t taps : {3u, 9u})
+    for (BlurKernel kind : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian}) {
+      const DiffusionProfile profile = DiffusionProfile::sixGaussianSkin();
+      const SeparableKernel kernel = kernelFor(profile, kind, kMmPerTexel);
+      const TexturePixels out = run(source.get(), stretch.get(), kSize, kSize, kernel, taps);
+      for (int c = 0; c < 3; ++c) {
+        SCOPED_TRACE(std::to_string(taps) + " taps");
+        double expected = 0.0, cumulative = 0.0;
+        for (const GaussianStep& step : kernel.steps) {
+          cumulative += double(step.sigmaMm[c]) * step.sigmaMm[c];
+          expected += step.weight[c] * 2.0 * cumulative;
         }
+        double total = 0.0, moment = 0.0;
+        for (uint32_t y = 0; y < kSize; ++y) {
+          for (uint32_t x = 0; x < kSize; ++x) {
+            const double value = out.values[(size_t(y) * kSize + x) * 4 + size_t(c)];
+            const double dx = (double(x) - kCentre) * kMmPerTexel, dy = (double(y) - kCentre) * kMmPerTexel;
+            total += value;
+            moment += value * (dx * dx + dy * dy);
+          }
+        }
+        EXPECT_NEAR(total, 1.0, 0.01) << blurKernelName(kind) << " channel " << c;
+        // 3 % for the quadrature (9 taps over +-3 sigma; 3 Gauss-Hermite nodes are exact in variance), plus
+        // half a texel² for the bilinear taps' own spread
+        // (t (1 - t) texel² per tap, which matters for blue, whose narrow Gaussians are a texel or two wide).
+        EXPECT_NEAR(moment / total, expected, 0.03 * expected + 0.5 * kMmPerTexel * kMmPerTexel)
+            << blurKernelName(kind) << " channel " << c;
+        RecordProperty(std::string(blurKernelName(kind)) + "_" + std::to_string(taps) +
+                           "taps_moment_ratio_ppm_" + std::to_string(c),
+                       int(std::lround((moment / total / expected - 1.0) * 1e6)));
       }
-      EXPECT_NEAR(total, 1.0, 0.01) << blurKernelName(kind) << " channel " << c;
-      // 3 % for the 9-tap quadrature over +-3 sigma, plus half a texel² for the bilinear taps' own spread
-      // (t (1 - t) texel² per tap, which matters for blue, whose narrow Gaussians are a texel or two wide).
-      EXPECT_NEAR(moment / total, expected, 0.03 * expected + 0.5 * kMmPerTexel * kMmPerTexel)
-          << blurKernelName(kind) << " channel " << c;
-      RecordProperty(std::string(blurKernelName(kind)) + "_moment_ratio_ppm_" + std::to_string(c),
-                     int(std::lround((moment / total / expected - 1.0) * 1e6)));
     }
-  }
 }
 
 }  // namespace

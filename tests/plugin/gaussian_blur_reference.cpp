@@ -32,7 +32,9 @@ Image pass(const Image& in, const TexturePixels& stretch, const glm::dvec3& sigm
            int direction) {
   Image out = in;
   const int half = int(taps / 2);
-  const double spacing = double(kSeparableExtentSigmas) / std::max(half, 1);
+  const bool hermite = half == 1;  // the 3-point Gauss-Hermite rule, as gaussian_blur.glsl
+  const double spacing =
+      hermite ? double(kGaussHermite3Node) : double(kSeparableExtentSigmas) / std::max(half, 1);
   const int extent = int(direction == 0 ? in.width : in.height);
   for (int y = 0; y < int(in.height); ++y) {
     for (int x = 0; x < int(in.width); ++x) {
@@ -65,7 +67,8 @@ Image pass(const Image& in, const TexturePixels& stretch, const glm::dvec3& sigm
           if (i != 0 && aCovered != bCovered && (t < kBoundary || t > 1.0 - kBoundary)) unsure = true;
           if (!aCovered || (t > 0.0 && !bCovered)) continue;
           unsure = unsure || in.unsure(ax, ay) || (t > 0.0 && in.unsure(bx, by));
-          const double w = std::exp(-0.5 * offset * offset);
+          const double w = hermite ? (i == 0 ? double(kGaussHermite3CentreWeight) : 1.0)
+                                   : std::exp(-0.5 * offset * offset);
           sum += w * (a[c] + t * (b[c] - a[c]));
           weightSum += w;
         }

@@ -14,19 +14,25 @@ struct DermisGaussianParams {
 
 #define DERMIS_SUB_TEXEL_SIGMA 0.25
 #define DERMIS_GAUSSIAN_EXTENT 3.0
+// 3 taps: the 3-point Gauss-Hermite rule (nodes 0, +-sqrt(3) sigma; weights 2/3, 1/6, 1/6), whose variance
+// is sigma^2. Evenly over +-3 sigma they would sit at 0 and +-3 sigma with weights 1 and 0.011: variance
+// 0.19 sigma^2, nearly no blur. From 5 taps the even spacing's variance is 0.99-1.0 sigma^2.
+#define DERMIS_GAUSS_HERMITE_3_NODE 1.7320508
+#define DERMIS_GAUSS_HERMITE_3_CENTRE_WEIGHT 4.0
 #define DERMIS_MIN_MM_PER_TEXEL 1e-3
 
 // One channel of the 1D Gaussian at `texel`, `sigmaTexels` wide along `direction`: taps evenly over
-// +-3 sigma with weights exp(-x^2 / 2), each tap linear between its two texels (clamp-to-edge). A tap whose
-// texel of non-zero weight is uncovered (alpha not > 0) is dropped and the rest renormalised, as in the
-// Poisson blur, so no light comes in from outside the charts.
+// +-3 sigma with weights exp(-x^2 / 2) (3 taps: Gauss-Hermite, above), each tap linear between its two
+// texels (clamp-to-edge). A tap whose texel of non-zero weight is uncovered (alpha not > 0) is dropped and
+// the rest renormalised, as in the Poisson blur, so no light comes in from outside the charts.
 float dermisGaussianChannel(sampler2D source, ivec2 texel, float sigmaTexels, int channel,
                             DermisGaussianParams params) {
   ivec2 axis = params.size.w == 0 ? ivec2(1, 0) : ivec2(0, 1);
   int extent = params.size.w == 0 ? params.size.x : params.size.y;
   int along = params.size.w == 0 ? texel.x : texel.y;
   int halfTaps = params.size.z / 2;
-  float spacing = DERMIS_GAUSSIAN_EXTENT / float(max(halfTaps, 1));
+  bool hermite = halfTaps == 1;
+  float spacing = hermite ? DERMIS_GAUSS_HERMITE_3_NODE : DERMIS_GAUSSIAN_EXTENT / float(max(halfTaps, 1));
   float sum = 0.0, weightSum = 0.0;
   for (int i = -halfTaps; i <= halfTaps; ++i) {
     float x = float(i) * spacing;
@@ -37,7 +43,7 @@ float dermisGaussianChannel(sampler2D source, ivec2 texel, float sigmaTexels, in
     vec4 a = texelFetch(source, texel + axis * (i0 - along), 0);
     vec4 b = texelFetch(source, texel + axis * (i1 - along), 0);
     if ((t < 1.0 && !(a.a > 0.0)) || (t > 0.0 && !(b.a > 0.0))) continue;
-    float w = exp(-0.5 * x * x);
+    float w = hermite ? (i == 0 ? DERMIS_GAUSS_HERMITE_3_CENTRE_WEIGHT : 1.0) : exp(-0.5 * x * x);
     sum += w * (a[channel] + t * (b[channel] - a[channel]));
     weightSum += w;
   }
