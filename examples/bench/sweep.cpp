@@ -17,6 +17,7 @@
 #ifdef DERMIS_BENCH_IMPORT
 #include "dermis/import/gltf.h"
 #endif
+#include "dermis/reference/surface_convolution.h"
 #include "dermis/rhi/owned.h"
 #include "dermis/skeleton.h"
 #include "final_image_compare.h"
@@ -359,9 +360,9 @@ Status sweep(const Options& o) {
         // The reference: from the cache when it holds this exact setting, else computed (and cached).
         char keyText[256];
         std::snprintf(keyText, sizeof keyText,
-                      "%s|%s|L%u|%u|%s|spacing %.6g|cutoff 0.999|shadows %d|mm/unit %.6g", spec.name.c_str(),
-                      spec.file.string().c_str(), level, size, profile.name(), o.spacingMm, int(o.shadows),
-                      spec.mmPerUnit);
+                      "%s|%s|L%u|%u|%s|spacing %.6g|cutoff 0.999|shadows %d|mm/unit %.6g|rule %d",
+                      spec.name.c_str(), spec.file.string().c_str(), level, size, profile.name(), o.spacingMm,
+                      int(o.shadows), spec.mmPerUnit, reference::kSurfaceConvolutionRevision);
         const std::string key = keyText;
         const fs::path cacheFile =
             o.cacheDir.empty()

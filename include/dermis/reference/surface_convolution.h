@@ -33,6 +33,11 @@ namespace dermis::reference {
 
 inline constexpr double kResolvedSigmaOverSpacing = 2.0;
 
+// Bumped whenever the convolution's result changes for the same inputs (2: the unresolved part of the profile
+// is moment-matched instead of applied as W E(x)). Reference caches put it in their keys, so a cache written
+// by an older rule is recomputed rather than read.
+inline constexpr int kSurfaceConvolutionRevision = 2;
+
 class SurfaceConvolution {
  public:
   // `irradiance` has one value per sample. Fails with ProfileInvalid for a bad profile, ReferenceSettings for
