@@ -8,6 +8,7 @@ add_library(dermis_image STATIC
   bc5.cpp
   convert.cpp
   exr_check.cpp
+  image_format.cpp
   image_read.cpp
   image_shape.cpp
   image_write.cpp

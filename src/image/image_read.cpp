@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -17,6 +16,7 @@
 
 #include "dermis/image.h"
 #include "exr_check.h"
+#include "image_format.h"
 #include "oiio_errors.h"
 #include "png_check.h"
 
@@ -38,8 +38,9 @@ bool declaresSrgb(const OIIO::ImageSpec& spec, std::string_view formatName) {
   return colourSpace.empty() && eightBit && (formatName == "png" || formatName == "jpeg");
 }
 
-// Checks the header of an opened input, then reads all channels of subimage 0 as float.
-Result<Image> decode(OIIO::ImageInput& input, std::string_view name) {
+// Checks the header of an opened input, then reads all channels of subimage 0 as float. `readAs` says which
+// reader decodes it and why, for messages.
+Result<Image> decode(OIIO::ImageInput& input, std::string_view name, const std::string& readAs) {
   const OIIO::ImageSpec& spec = input.spec();
   const std::string extents = std::to_string(spec.width) + "x" + std::to_string(spec.height);
   if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1)
@@ -76,53 +77,62 @@ Result<Image> decode(OIIO::ImageInput& input, std::string_view name) {
   const std::string problem = takeOiioError(input);
   if (!read || !problem.empty())
     return readError(ErrorCode::InvalidData, MessageId::ImageRead, name,
-                     "truncated or damaged " + std::string(input.format_name()) + " data (" + problem + ")");
+                     "truncated or damaged data, read as " + readAs + " (" + problem + ")");
   return image;
 }
 
-// Opens `oiioName` (a path, or a name that picks the reader when `proxy` supplies the bytes) and decodes it.
-// OIIO and allocation can throw; nothing may cross the API, so every exception becomes an ImageRead error.
+// Opens `oiioName` (a path, or any name when `proxy` supplies the bytes) with the one reader `choice` names
+// and decodes it. OIIO and allocation can throw; nothing may cross the API, so every exception becomes an
+// ImageRead error.
 Result<Image> openAndDecode(const std::string& oiioName, OIIO::Filesystem::IOProxy* proxy,
-                            std::string_view name) {
+                            std::string_view name, const FormatChoice& choice) {
+  const std::string format(choice.format->label);
+  const std::string readAs = format + " (chosen " + choice.reason + ")";
   try {
     OIIO::ImageSpec config;
     // PNG and TGA store straight alpha, which OIIO would premultiply; Image keeps values as stored.
     config.attribute("oiio:UnassociatedAlpha", 1);
-    // OIIO 2.4's open() with a config creates the reader with the proxy but then opens it by name, as a file,
-    // unless the config carries the proxy too.
+    // OIIO 2.4's open() with a config opens the name as a file unless the config carries the proxy too.
     if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto input = OIIO::ImageInput::open(oiioName, &config, proxy);
+    // Created by its bare format name, not a file name: OIIO 2.4 then neither looks at the data nor, when
+    // that reader refuses it, tries every other reader it has (see image_format.h).
+    auto input = OIIO::ImageInput::create(std::string(choice.format->oiioFormat), false, &config, proxy);
     if (!input)
+      return readError(ErrorCode::Backend, MessageId::ImageFormat, name,
+                       "OpenImageIO has no " + format + " reader (" + takeOiioError() + ")");
+    if (proxy && !input->set_ioproxy(proxy))
+      return readError(
+          ErrorCode::Backend, MessageId::ImageFormat, name,
+          "OpenImageIO's " + format + " reader cannot read from memory (" + takeOiioError(*input) + ")");
+    OIIO::ImageSpec spec;
+    if (!input->open(oiioName, spec, config)) {
+      // Refused with the format's signature present: a damaged header. Without it: likely not that format.
+      if (choice.bySignature)
+        return readError(ErrorCode::InvalidData, MessageId::ImageRead, name,
+                         "truncated or damaged header, read as " + readAs + ": " + takeOiioError(*input));
       return readError(ErrorCode::UnsupportedFormat, MessageId::ImageFormat, name,
-                       "not an image OpenImageIO can read (" + takeOiioError() + ")");
-    Result<Image> image = decode(*input, name);
+                       "not readable as " + readAs + ": " + takeOiioError(*input));
+    }
+    Result<Image> image = decode(*input, name, readAs);
     input->close();
     takeOiioError(*input);  // nothing a close of a read-only file says changes the outcome
     return image;
   } catch (const std::exception& e) {
     takeOiioError();
     return readError(ErrorCode::Backend, MessageId::ImageRead, name,
-                     std::string("reading failed with an exception: ") + e.what());
+                     "reading failed with an exception, read as " + readAs + ": " + e.what());
   }
 }
 
-// OIIO parses the name it is given as a path (refusing an empty one, reading "a:b" as a format prefix); for
-// data in memory only the extension matters, to pick the first reader to try, so hand it nothing else.
-std::string oiioNameForMemory(std::string_view nameHint) {
-  const std::string extension = std::filesystem::path(nameHint).extension().string();
-  const bool plain = extension.size() > 1 && std::all_of(extension.begin() + 1, extension.end(), [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) != 0;
-                     });
-  return plain ? "memory" + extension : "memory";
-}
-
-Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view name,
-                           const std::string& oiioName) {
+Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view name) {
   if (data.empty()) return readError(ErrorCode::InvalidData, MessageId::ImageRead, name, "no data (0 bytes)");
+  Result<FormatChoice> choice = formatOf(data.first(std::min(data.size(), kSignatureBytes)), name);
+  if (!choice.ok()) return choice.error();
   if (hasPngSignature(data)) DERMIS_TRY(checkPngStream(data, name));
   if (hasExrSignature(data)) DERMIS_TRY(checkExrHeader(data, name));
   OIIO::Filesystem::IOMemReader proxy(data.data(), data.size());
-  return openAndDecode(oiioName, &proxy, name);
+  // The reader is chosen already, so the name OIIO sees only has to be one it does not misparse as a path.
+  return openAndDecode("memory", &proxy, name, choice.value());
 }
 
 }  // namespace
@@ -144,11 +154,14 @@ Result<Image> readImage(const std::filesystem::path& path) {
   if (!file)
     return readError(ErrorCode::Io, MessageId::ImageRead, name,
                      std::string("cannot open: ") + std::strerror(errno));
-  std::array<std::byte, 8> signature{};
-  file.read(reinterpret_cast<char*>(signature.data()), signature.size());
-  if (!file || !(hasPngSignature(signature) || hasExrSignature(signature))) {
+  std::array<std::byte, kSignatureBytes> headBuffer{};
+  file.read(reinterpret_cast<char*>(headBuffer.data()), headBuffer.size());
+  const std::span<const std::byte> head(headBuffer.data(), size_t(file.gcount()));
+  if (!(hasPngSignature(head) || hasExrSignature(head))) {
     file.close();
-    return openAndDecode(name, nullptr, name);
+    Result<FormatChoice> choice = formatOf(head, name);
+    if (!choice.ok()) return choice.error();
+    return openAndDecode(name, nullptr, name, choice.value());
   }
 
   // PNGs and EXRs are checked before libpng or OpenEXR see them (png_check.h, exr_check.h), which needs the
@@ -160,14 +173,15 @@ Result<Image> readImage(const std::filesystem::path& path) {
     return readError(ErrorCode::OutOfMemory, MessageId::ImageRead, name,
                      "file of " + std::to_string(size) + " bytes does not fit in memory");
   }
+  file.clear();
   file.seekg(0);
   file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
   if (!file) return readError(ErrorCode::Io, MessageId::ImageRead, name, "read failed");
-  return decodeMemory(bytes, name, name);
+  return decodeMemory(bytes, name);
 }
 
 Result<Image> readImageFromMemory(std::span<const std::byte> data, std::string_view nameHint) {
-  return decodeMemory(data, nameHint.empty() ? "(memory)" : nameHint, oiioNameForMemory(nameHint));
+  return decodeMemory(data, nameHint.empty() ? "(memory)" : nameHint);
 }
 
 }  // namespace dermis::image

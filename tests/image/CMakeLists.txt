@@ -8,6 +8,7 @@ dermis_add_test(dermis_image_tests LABEL unit
     bc5_test.cpp
     convert_test.cpp
     image_errors_test.cpp
+    image_format_test.cpp
     image_io_test.cpp
     normal_map_test.cpp
     shared_assets_test.cpp
