@@ -245,6 +245,14 @@ Status checkPngStream(std::span<const std::byte> data, std::string_view name) {
     } else if (typeName == "IHDR") {
       return check.malformed("second IHDR chunk" + at);
     } else if (typeName == "PLTE") {
+      // libpng fails (printing) on an empty palette, on a second one and, for a paletted image, on one that
+      // is not whole RGB entries or holds more than 256; a PLTE after the image data it ignores.
+      if (idat.empty()) {
+        if (sawPalette) return check.malformed("second PLTE chunk" + at);
+        if (length == 0 || (header.colourType == 3 && (length % 3 != 0 || length > 3 * 256)))
+          return check.malformed("PLTE chunk of " + std::to_string(length) + " bytes" + at +
+                                 ", expected 1 to 256 RGB entries of 3 bytes");
+      }
       sawPalette = true;
     } else if (typeName == "IDAT") {
       if (header.colourType == 3 && !sawPalette)

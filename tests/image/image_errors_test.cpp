@@ -147,6 +147,42 @@ TEST(ImageErrors, DamagedPngImageDataIsImageRead) {
   EXPECT_NE(error.message.find("damaged"), std::string::npos) << error.message;
 }
 
+// Palettes libpng fails on, printing "libpng error: PLTE: invalid" and the like (found while timing damaged
+// PNGs for image_format.h); the stream check must refuse them first.
+TEST(ImageErrors, InvalidPngPaletteIsImageFormat) {
+  const auto index = [](uint32_t x, uint32_t y, uint32_t) { return uint8_t((x + y) % 2); };
+  const auto paletteOf = [](size_t bytes) {
+    std::vector<std::byte> chunk;
+    test::appendPngChunk(chunk, "PLTE", std::vector<std::byte>(bytes, std::byte{0x40}));
+    return chunk;
+  };
+  const test::PngLayout paletted{16, 16, 8, 3};
+  const std::vector<uint8_t> rows = test::scanlines8(16, 16, 1, index);
+  std::vector<std::byte> twice = paletteOf(6);
+  const std::vector<std::byte> second = paletteOf(6);
+  twice.insert(twice.end(), second.begin(), second.end());
+  struct Case {
+    const char* name;
+    std::vector<std::byte> chunks;
+    const char* mention;
+  };
+  const Case cases[] = {{"partial-entry.png", paletteOf(767), "PLTE chunk of 767 bytes"},
+                        {"too-many-entries.png", paletteOf(771), "PLTE chunk of 771 bytes"},
+                        {"empty.png", paletteOf(0), "PLTE chunk of 0 bytes"},
+                        {"twice.png", twice, "second PLTE chunk"}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Error error =
+        expectMemoryReadFails(test::framePng(paletted, rows, c.chunks), c.name, MessageId::ImageFormat);
+    EXPECT_NE(error.message.find(c.mention), std::string::npos) << error.message;
+  }
+  // The same sizes are fine as a suggested palette of an RGB image, which libpng only warns about quietly.
+  const test::PngLayout rgb{16, 16, 8, 2};
+  const std::vector<uint8_t> rgbRows = test::scanlines8(16, 16, 3, index);
+  Result<Image> suggested = readImageFromMemory(test::framePng(rgb, rgbRows, paletteOf(767)), "rgb.png");
+  EXPECT_TRUE(suggested.ok()) << suggested.error().describe();
+}
+
 TEST(ImageErrors, AbsurdPngHeaderIsImageSizeBeforeAnyAllocation) {
   // A well-formed stream whose IHDR (with a correct CRC) claims 100000 x 100000 RGB: 30 GB as 8-bit, 120 GB
   // as float. The one small IDAT could not fill it; the reader must refuse from the header alone.
