@@ -5,6 +5,8 @@
 #include <cctype>
 #include <filesystem>
 
+#include "dermis/image.h"
+
 namespace dermis::image {
 namespace {
 
@@ -118,7 +120,49 @@ std::string describeBytes(std::span<const std::byte> head) {
   return hex + " '" + text + "'";
 }
 
+unsigned littleEndian16(std::span<const std::byte> head, size_t at) {
+  return std::to_integer<unsigned>(head[at]) | std::to_integer<unsigned>(head[at + 1]) << 8;
+}
+
+Error sizeError(std::string_view name, const std::string& problem) {
+  return makeError(ErrorCode::InvalidData, MessageId::ImageSize,
+                   "image '" + std::string(name) + "': " + problem);
+}
+
 }  // namespace
+
+Status checkDeclaredExtents(const FormatChoice& choice, std::span<const std::byte> head, uint64_t dataSize,
+                            std::string_view name) {
+  if (choice.format == &kGif && head.size() >= 10) {
+    // OIIO 2.4's GIF reader allocates a canvas of the logical screen's size (up to 65535 x 65535 x 4 bytes)
+    // while opening, before Dermis sees the extents.
+    const unsigned width = littleEndian16(head, 6);
+    const unsigned height = littleEndian16(head, 8);
+    if (width == 0 || height == 0 || width > kMaxImageExtent || height > kMaxImageExtent)
+      return sizeError(name, "GIF screen declares " + std::to_string(width) + "x" + std::to_string(height) +
+                                 ", expected 1 to " + std::to_string(kMaxImageExtent) + " each");
+  }
+  if (choice.format == &kTga && head.size() >= 18) {
+    // Image is allocated at the header's extents before the pixels are read: a few bytes claiming
+    // 16384 x 16384 would cost 4 GB. Run-length packets hold at most 128 pixels in at least 2 bytes; raw
+    // pixels take their depth's bytes each.
+    const unsigned width = littleEndian16(head, 12);
+    const unsigned height = littleEndian16(head, 14);
+    if (width > kMaxImageExtent || height > kMaxImageExtent) return okStatus();  // decode's ImageSize says so
+    const uint64_t pixels = uint64_t(width) * height;
+    const uint64_t bytesPerPixel = (std::to_integer<unsigned>(head[16]) + 7) / 8;
+    const bool runLength = (std::to_integer<unsigned>(head[2]) & 8) != 0;
+    const uint64_t available = dataSize - 18;
+    const uint64_t most = runLength ? available / 2 * 128 : available / std::max<uint64_t>(bytesPerPixel, 1);
+    if (pixels > most)
+      return makeError(ErrorCode::InvalidData, MessageId::ImageRead,
+                       "image '" + std::string(name) +
+                           "': truncated or damaged TGA data: the header declares " + std::to_string(pixels) +
+                           " pixels, the " + std::to_string(available) + " bytes after it hold at most " +
+                           std::to_string(most));
+  }
+  return okStatus();
+}
 
 Result<FormatChoice> formatOf(std::span<const std::byte> head, std::string_view name) {
   const std::string extension = lowerExtension(name);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -39,5 +40,11 @@ inline constexpr size_t kSignatureBytes = 18;
 // and the extension, when none of these gives one of the formats Dermis reads: PNG, JPEG, OpenEXR,
 // Radiance HDR, TIFF, DDS, BMP, GIF and TGA.
 Result<FormatChoice> formatOf(std::span<const std::byte> head, std::string_view name);
+
+// The extents a GIF or TGA header declares, checked before a reader allocates for them: ImageSize for a GIF
+// screen outside 1..kMaxImageExtent, ImageRead for a TGA whose `dataSize` bytes cannot hold the pixels its
+// header declares. Other formats pass (their readers or png_check/exr_check bound what they allocate).
+Status checkDeclaredExtents(const FormatChoice& choice, std::span<const std::byte> head, uint64_t dataSize,
+                            std::string_view name);
 
 }  // namespace dermis::image

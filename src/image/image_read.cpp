@@ -126,8 +126,10 @@ Result<Image> openAndDecode(const std::string& oiioName, OIIO::Filesystem::IOPro
 
 Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view name) {
   if (data.empty()) return readError(ErrorCode::InvalidData, MessageId::ImageRead, name, "no data (0 bytes)");
-  Result<FormatChoice> choice = formatOf(data.first(std::min(data.size(), kSignatureBytes)), name);
+  const std::span<const std::byte> head = data.first(std::min(data.size(), kSignatureBytes));
+  Result<FormatChoice> choice = formatOf(head, name);
   if (!choice.ok()) return choice.error();
+  DERMIS_TRY(checkDeclaredExtents(choice.value(), head, data.size(), name));
   if (hasPngSignature(data)) DERMIS_TRY(checkPngStream(data, name));
   if (hasExrSignature(data)) DERMIS_TRY(checkExrHeader(data, name));
   OIIO::Filesystem::IOMemReader proxy(data.data(), data.size());
@@ -161,6 +163,7 @@ Result<Image> readImage(const std::filesystem::path& path) {
     file.close();
     Result<FormatChoice> choice = formatOf(head, name);
     if (!choice.ok()) return choice.error();
+    DERMIS_TRY(checkDeclaredExtents(choice.value(), head, size, name));
     return openAndDecode(name, nullptr, name, choice.value());
   }
 

@@ -3,6 +3,7 @@
 // reader OpenImageIO has, and data of no known format is image.format.
 #include <chrono>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -133,9 +134,9 @@ TEST(ImageFormat, DamagedDataOfAKnownFormatFailsFastNamingTheFormat) {
       {std::string_view("MM\0*", 4), "damaged.tif", "TIFF"},
       {std::string_view("DDS ", 4), "damaged.dds", "DDS"},
       {std::string_view("BM", 2), "damaged.bmp", "BMP"},
-      {std::string_view("GIF89a", 6), "damaged.gif", "GIF"},
+      {std::string_view("GIF89a\x40\0\x40\0", 10), "damaged.gif", "GIF"},  // a 64 x 64 screen
       {std::string_view("#?RADIANCE\n", 11), "damaged.hdr", "Radiance HDR"},
-      {std::string_view("GIF89a", 6), "damaged-gif-named.png", "GIF"},  // the signature wins
+      {std::string_view("GIF89a\x40\0\x40\0", 10), "damaged-gif-named.png", "GIF"},  // the signature wins
   };
   std::vector<std::byte> noise(4096);
   uint32_t seed = 12345;
@@ -164,6 +165,32 @@ TEST(ImageFormat, DamagedDataOfAKnownFormatFailsFastNamingTheFormat) {
     // Generous for a loaded machine or a sanitizer build; the readers themselves take milliseconds.
     EXPECT_LT(seconds, 5.0) << error.message;
   }
+}
+
+// Headers whose extents would make a reader allocate far more than the data can fill are refused from the
+// header: a GIF screen (OIIO allocates its canvas while opening) and a TGA's pixels (Image is allocated
+// before reading). image_decode_fuzzer found the 36-byte TGA, which cost 6 s and 1.25 GB before.
+TEST(ImageFormat, HeaderExtentsTheDataCannotHoldAreRefusedBeforeAnyAllocation) {
+  const auto bytesOf = [](std::initializer_list<unsigned> values) {
+    std::vector<std::byte> bytes;
+    for (unsigned v : values) bytes.push_back(std::byte(v));
+    return bytes;
+  };
+  const auto tga = bytesOf({0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x24, 0x00, 0x00, 0x00, 0x00, 0x00,
+                            0x03, 0x26, 0x02, 0x2a, 0x18, 0x20, 0x00, 0x00, 0xc8, 0x50, 0x00, 0x63,
+                            0x00, 0xff, 0xf6, 0x00, 0x50, 0xc8, 0x50, 0x50, 0xc8, 0xa0, 0x50, 0xc8});
+  Result<Image> truncated = readBothWays(tga, "fuzz.tga");
+  ASSERT_FALSE(truncated.ok());
+  EXPECT_EQ(truncated.error().id, uint32_t(MessageId::ImageRead)) << truncated.error().describe();
+  EXPECT_NE(truncated.error().message.find("declares 104647174 pixels"), std::string::npos)
+      << truncated.error().message;
+
+  std::vector<std::byte> gif = bytesOf({'G', 'I', 'F', '8', '9', 'a', 0xff, 0xff, 0xff, 0xff, 0xf7, 0, 0});
+  gif.resize(4096, std::byte{0x2c});
+  Result<Image> huge = readBothWays(gif, "huge.gif");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().id, uint32_t(MessageId::ImageSize)) << huge.error().describe();
+  EXPECT_NE(huge.error().message.find("65535x65535"), std::string::npos) << huge.error().message;
 }
 
 }  // namespace
