@@ -11,10 +11,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${DERMIS_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${DERMIS_FUZZ_SECONDS:-30}
-# Per-input limit before an input counts as a hang. Generous: a damaged image that its hinted reader refuses
-# makes OpenImageIO 2.4 try every other reader (LibRaw, JPEG 2000 with its thread pool, ...), which under ASan
-# on a loaded 2-core machine took up to 58 s for one input.
-timeout=${DERMIS_FUZZ_TIMEOUT:-120}
+# Per-input limit before an input counts as a hang. Each input now goes to one reader (src/image/
+# image_format.h) and every corpus input runs in well under a second under ASan; 30 s leaves room for a loaded
+# 2-core machine. (It was 120 s while OpenImageIO tried every reader it has on damaged data: up to 58 s.)
+timeout=${DERMIS_FUZZ_TIMEOUT:-30}
 targets=("$@")
 ((${#targets[@]})) || targets=(gltf_import_fuzzer image_decode_fuzzer)
 

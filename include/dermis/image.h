@@ -43,12 +43,17 @@ inline constexpr uint32_t kMaxImageExtent = 16384;
 // Images with more channels (e.g. EXR render layers) are rejected rather than silently cut to RGBA.
 inline constexpr uint32_t kMaxImageChannels = 4;
 
-// Reads PNG, JPEG, EXR, TGA, ... (whatever OpenImageIO supports); the first subimage at full resolution.
-// Errors name the file and the problem: missing file (ImageRead), not an image or an unsupported type
-// (ImageFormat, with OpenImageIO's message), zero or absurd size (ImageSize), truncated or damaged data
-// (ImageRead). OpenImageIO prints nothing and no exception escapes.
+// Reads PNG, JPEG, OpenEXR, Radiance HDR, TIFF, DDS, BMP, GIF and TGA; the first subimage at full
+// resolution. The data's signature picks the one decoder that reads it, whatever the name's extension says
+// (a PNG named .jpg reads as PNG); TGA, which has no signature, is recognised by a plausible header, and
+// only data with neither goes by the extension. Errors name the file and the problem: missing file
+// (ImageRead), no supported format (ImageFormat, naming the first bytes and the extension), data the
+// extension's decoder refuses (ImageFormat, with OpenImageIO's message), zero or absurd size (ImageSize),
+// truncated or damaged data, including a damaged header behind a valid signature (ImageRead, naming the
+// decoder and why it was chosen). OpenImageIO prints nothing and no exception escapes.
 Result<Image> readImage(const std::filesystem::path& path);
-// `nameHint` (e.g. "image.png") names the data in errors and helps pick the decoder.
+// `nameHint` (e.g. "image.png") names the data in errors; it picks the decoder only for data without a
+// signature (see readImage).
 Result<Image> readImageFromMemory(std::span<const std::byte> data, std::string_view nameHint);
 
 // Writes by extension: .png (8-bit, values clamped to [0,1]), .exr (half float), .jpg, .tga (both 8-bit,

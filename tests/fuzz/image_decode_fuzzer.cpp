@@ -1,7 +1,8 @@
 // libFuzzer target: dermis::image::readImageFromMemory, the texture import path (OpenImageIO behind Dermis's
 // own PNG stream check). The name hint comes from the data's magic, as a host naming its files would give it;
-// anything else is offered as a .tga, the one format without a signature. Any input must come back as an
-// error or an image whose pixel buffer matches its extents; nothing may be printed.
+// anything else is offered as a .tga, the one format without a signature, so the TGA reader sees it (the
+// library picks the reader from the signature itself, src/image/image_format.h). Any input must come back
+// as an error or an image whose pixel buffer matches its extents; nothing may be printed.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
