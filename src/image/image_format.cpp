@@ -180,8 +180,7 @@ Result<FormatChoice> formatOf(std::span<const std::byte> head, std::string_view 
       ErrorCode::UnsupportedFormat, MessageId::ImageFormat,
       "image '" + std::string(name) + "': not a format Dermis reads (first bytes " + describeBytes(head) +
           " match no known signature, and " + namedAs +
-          " names none); it reads PNG, JPEG, OpenEXR, Radiance HDR, TIFF, DDS, BMP, GIF, and TGA "
-          "by its extension");
+          " names none); it reads PNG, JPEG, OpenEXR, Radiance HDR, TIFF, DDS, BMP, GIF and TGA");
 }
 
 }  // namespace dermis::image
