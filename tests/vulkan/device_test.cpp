@@ -23,6 +23,8 @@ TEST(VulkanDevice, UnknownDeviceNameIsAnErrorNamingWhatWasFound) {
   desc.log = [](const LogMessage&) {};
   auto device = vulkan::createDevice(desc);
   ASSERT_FALSE(device.ok());
+  // No device of that name: not "too old", which is for a device of that name below Vulkan 1.3.
+  EXPECT_EQ(device.error().id, uint32_t(MessageId::DeviceNoVulkanDevice)) << device.error().describe();
   EXPECT_NE(device.error().message.find("no such GPU"), std::string::npos) << device.error().describe();
   EXPECT_NE(device.error().message.find("llvmpipe"), std::string::npos) << device.error().describe();
 }

@@ -122,12 +122,14 @@ Status VulkanDevice::createOwn(const VulkanDeviceDesc& desc) {
            (pb.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU);
   });
   std::string seen;
+  bool nameMatched = false;  // a device of the asked name exists, but too old or without a universal queue
   for (VkPhysicalDevice candidate : devices) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(candidate, &properties);
     seen += std::string(seen.empty() ? "" : ", ") + properties.deviceName + " (" +
             versionText(properties.apiVersion) + ")";
     if (desc.deviceNameContains && !std::strstr(properties.deviceName, desc.deviceNameContains)) continue;
+    nameMatched = true;
     if (properties.apiVersion < VK_API_VERSION_1_3 || !universalFamily(candidate)) continue;
     physical_ = candidate;
     queueFamily_ = *universalFamily(candidate);
@@ -136,7 +138,7 @@ Status VulkanDevice::createOwn(const VulkanDeviceDesc& desc) {
   if (!physical_)
     return makeError(
         ErrorCode::Unsupported,
-        devices.empty() ? MessageId::DeviceNoVulkanDevice : MessageId::DeviceVersionTooLow,
+        nameMatched ? MessageId::DeviceVersionTooLow : MessageId::DeviceNoVulkanDevice,
         "no Vulkan 1.3 device with a graphics and compute queue" +
             std::string(desc.deviceNameContains ? std::string(" named like '") + desc.deviceNameContains + "'"
                                                 : "") +

@@ -29,7 +29,8 @@ struct VulkanDeviceDesc {
 };
 
 // Creates an instance, picks a physical device, creates a device and a queue. Fails with
-// DeviceNoVulkanDevice when no Vulkan driver or no suitable device exists, DeviceVersionTooLow below 1.2,
+// DeviceNoVulkanDevice when no Vulkan driver exists or no device has the name asked for, DeviceVersionTooLow
+// when the devices there are (of that name) are below 1.3 or lack a graphics + compute queue,
 // DeviceMissingFeature when dynamic rendering or synchronization2 is absent.
 Result<std::unique_ptr<Device>> createDevice(const VulkanDeviceDesc& desc);
 
