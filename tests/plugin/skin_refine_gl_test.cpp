@@ -13,6 +13,7 @@
 #include "dermis/import/gltf.h"
 #include "dermis/integrations/egl_context.h"
 #include "test_assets.h"
+#include "vertex_readback.h"
 
 namespace dermis {
 namespace {
@@ -29,22 +30,7 @@ std::string caseName(const ::testing::TestParamInfo<SkinRefineCase>& info) {
 
 class SkinRefine : public ::testing::TestWithParam<SkinRefineCase> {};
 
-std::vector<gpu::Vertex> readVertices(rhi::Device& device, const GpuMesh& mesh, rhi::CommandList& list) {
-  const uint64_t bytes = uint64_t(mesh.vertexCount) * sizeof(gpu::Vertex);
-  auto readback =
-      device.createBuffer({bytes, rhi::BufferUsage::Readback | rhi::BufferUsage::CopyDst, "readback"});
-  EXPECT_TRUE(readback.ok());
-  rhi::OwnedBuffer buffer(device, readback.value());
-  list.transition(mesh.vertices.get(), rhi::ResourceState::CopySrc);
-  list.transition(buffer.get(), rhi::ResourceState::CopyDst);
-  list.copyBuffer(mesh.vertices.get(), 0, buffer.get(), 0, bytes);
-  auto submitted = device.submit(list);
-  EXPECT_TRUE(submitted.ok()) << (submitted.ok() ? "" : submitted.error().describe());
-  EXPECT_TRUE(device.waitIdle().ok());
-  std::vector<gpu::Vertex> vertices(mesh.vertexCount);
-  EXPECT_TRUE(device.readBuffer(buffer.get(), 0, std::as_writable_bytes(std::span(vertices))).ok());
-  return vertices;
-}
+using test::readVertices;
 
 TEST_P(SkinRefine, GpuMatchesCpuReferenceAtSeveralTimes) {
   const SkinRefineCase param = GetParam();

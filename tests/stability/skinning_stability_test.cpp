@@ -15,6 +15,7 @@
 #include "dermis/default_scene.h"
 #include "dermis/skeleton.h"
 #include "stability_fixture.h"
+#include "vertex_readback.h"
 
 namespace dermis::stability {
 namespace {
@@ -36,23 +37,7 @@ ControlMesh skinnedHead() {
   return cage;
 }
 
-std::vector<gpu::Vertex> readVertices(rhi::Device& device, const GpuMesh& mesh, rhi::CommandList& list) {
-  const uint64_t bytes = uint64_t(mesh.vertexCount) * sizeof(gpu::Vertex);
-  auto readback =
-      device.createBuffer({bytes, rhi::BufferUsage::Readback | rhi::BufferUsage::CopyDst, "readback"});
-  EXPECT_TRUE(readback.ok());
-  if (!readback.ok()) return {};
-  rhi::OwnedBuffer buffer(device, readback.value());
-  list.transition(mesh.vertices.get(), rhi::ResourceState::CopySrc);
-  list.transition(buffer.get(), rhi::ResourceState::CopyDst);
-  list.copyBuffer(mesh.vertices.get(), 0, buffer.get(), 0, bytes);
-  auto submitted = device.submit(list);
-  EXPECT_TRUE(submitted.ok()) << (submitted.ok() ? "" : submitted.error().describe());
-  EXPECT_TRUE(device.waitIdle().ok());
-  std::vector<gpu::Vertex> vertices(mesh.vertexCount);
-  EXPECT_TRUE(device.readBuffer(buffer.get(), 0, std::as_writable_bytes(std::span(vertices))).ok());
-  return vertices;
-}
+using test::readVertices;
 
 struct MatrixCase {
   std::string name;
