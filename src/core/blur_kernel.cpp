@@ -117,6 +117,11 @@ const char* blurKernelName(BlurKernel kernel) {
 }
 
 Status checkBlurSettings(const RenderSettings& s) {
+  DERMIS_TRY(checkBlurKernelSettings(s));
+  return validateProfile(s.profile);
+}
+
+Status checkBlurKernelSettings(const RenderSettings& s) {
   if (uint32_t(s.blurKernel) >= kBlurKernelCount)
     return kernelError("blurKernel " + std::to_string(uint32_t(s.blurKernel)) + " is not a BlurKernel");
   if (s.blurKernel == BlurKernel::PoissonDisc && !isPoissonTapCount(s.blurTaps))
@@ -128,7 +133,7 @@ Status checkBlurSettings(const RenderSettings& s) {
     if (s.blurImplementation != RenderSettings::BlurImplementation::Compute)
       return kernelError(std::string(blurKernelName(s.blurKernel)) + " has a compute implementation only");
   }
-  return validateProfile(s.profile);
+  return okStatus();
 }
 
 Result<std::vector<GaussianTerm>> fitGaussians(const DiffusionProfile& profile) {
@@ -169,7 +174,18 @@ glm::vec3 poissonDiscRadiiMm(const DiffusionProfile& profile, uint32_t taps) {
 Result<SeparableKernel> separableKernel(const DiffusionProfile& profile, BlurKernel kernel,
                                         double finestMmPerTexel) {
   if (kernel == BlurKernel::PoissonDisc) return kernelError("separableKernel: poisson-disc is not separable");
-  DERMIS_TRY(validateProfile(profile));
+  std::vector<GaussianTerm> fitted;
+  if (kernel == BlurKernel::SeparableSumOfGaussians) {
+    DERMIS_ASSIGN_OR_RETURN(fitted, fitGaussians(profile));
+  } else {
+    DERMIS_TRY(validateProfile(profile));
+  }
+  return separableKernel(profile, fitted, kernel, finestMmPerTexel);
+}
+
+Result<SeparableKernel> separableKernel(const DiffusionProfile& profile, std::span<const GaussianTerm> fitted,
+                                        BlurKernel kernel, double finestMmPerTexel) {
+  if (kernel == BlurKernel::PoissonDisc) return kernelError("separableKernel: poisson-disc is not separable");
   if (!(finestMmPerTexel > 0.0 && std::isfinite(finestMmPerTexel)))
     return kernelError("separableKernel: the finest millimetres per texel must be finite and > 0");
   const double subTexelSigmaMm = kSubTexelSigma * finestMmPerTexel;
@@ -181,9 +197,8 @@ Result<SeparableKernel> separableKernel(const DiffusionProfile& profile, BlurKer
     result.supportMm = glm::vec3(double(kSeparableExtentSigmas) * sigma);
     return result;
   }
-  DERMIS_ASSIGN_OR_RETURN(std::vector<GaussianTerm> terms, fitGaussians(profile));
   double previousVariance = 0.0;
-  for (const GaussianTerm& term : terms) {
+  for (const GaussianTerm& term : fitted) {
     if (term.weight == glm::dvec3(0.0)) continue;  // composes through the next step's variance difference
     if (std::sqrt(term.varianceMm2) < subTexelSigmaMm) {
       result.identityWeight += glm::vec3(term.weight);

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -43,6 +44,8 @@ inline constexpr uint32_t kMaxBlurBandTexels = 128;
 // RenderSettings' blur fields: kernel in range, tap counts, a valid profile. KernelSettings or
 // ProfileInvalid.
 Status checkBlurSettings(const RenderSettings& settings);
+// The same without the profile, for callers that validate each distinct profile once (core/profile_cache.h).
+Status checkBlurKernelSettings(const RenderSettings& settings);
 
 // The profile as a sum of Gaussians: its own terms for SixGaussianSkin (any count), an eight-Gaussian
 // non-negative least-squares fit of the radial energy for Burley (within 0.015 of energyWithin at every
@@ -68,6 +71,10 @@ struct SeparableKernel {
 // Gaussians are sub-texel. `kernel` is one of the separable ones.
 Result<SeparableKernel> separableKernel(const DiffusionProfile& profile, BlurKernel kernel,
                                         double finestMmPerTexel);
+// The same from a profile already validated and its fitGaussians result (used by SeparableSumOfGaussians
+// only), for callers that cache the fit.
+Result<SeparableKernel> separableKernel(const DiffusionProfile& profile, std::span<const GaussianTerm> fitted,
+                                        BlurKernel kernel, double finestMmPerTexel);
 
 // The reach of `settings`' kernel in mm from a texel (per channel, the maximum), at blur size 1.
 Result<double> kernelReachMm(const RenderSettings& settings, double finestMmPerTexel);
