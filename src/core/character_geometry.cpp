@@ -47,12 +47,7 @@ Result<rhi::OwnedBuffer> storageBuffer(rhi::Device& device, const std::vector<T>
   return rhi::own(device, device.createBuffer(desc, std::as_bytes(std::span(data))));
 }
 
-}  // namespace
-
-Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const ControlMesh& cage,
-                                                    const SubdivOptions& subdiv, uint32_t jointCount,
-                                                    const std::string& name) {
-  DERMIS_TRY(validate(cage));
+Status checkSkin(const ControlMesh& cage, uint32_t jointCount, const std::string& name) {
   if (cage.isSkinned() != (jointCount > 0))
     return geometryError(MessageId::MeshBadWeights,
                          "'" + name + "': " +
@@ -65,7 +60,29 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
                              "'" + name + "': vertex " + std::to_string(v) + " names joint " +
                                  std::to_string(cage.joints[v][k]) + " of a skin with " +
                                  std::to_string(jointCount));
+  return okStatus();
+}
 
+// Render vertex r of the rest mesh as the skinning pass reads it.
+gpu::Vertex restVertex(const RenderMesh& m, size_t r) {
+  gpu::Vertex v = positionOnlyVertex(m.positions[r]);
+  for (int c = 0; c < 3; ++c) {
+    v.normal[c] = m.normals[r][c];
+    v.tangent[c] = m.tangents[r][c];
+  }
+  v.uv[0] = m.uvs[r].x;
+  v.uv[1] = m.uvs[r].y;
+  v.tangent[3] = m.tangents[r].w;
+  return v;
+}
+
+}  // namespace
+
+Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const ControlMesh& cage,
+                                                    const SubdivOptions& subdiv, uint32_t jointCount,
+                                                    const std::string& name) {
+  DERMIS_TRY(validate(cage));
+  DERMIS_TRY(checkSkin(cage, jointCount, name));
   CharacterGeometry g;
   g.jointCount_ = jointCount;
   g.controlCount_ = uint32_t(cage.positions.size());
@@ -75,7 +92,6 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
   if (!g.isSkinned()) return g;
 
   const RefinedTopology& topo = g.topology_;
-  const size_t renderCount = topo.renderVertexCount();
   DERMIS_ASSIGN_OR_RETURN(
       g.jointMatrices_,
       rhi::own(device, device.createBuffer({uint64_t(jointCount) * sizeof(glm::mat4),
@@ -85,21 +101,11 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
   std::vector<gpu::Vertex> rest;
   if (topo.level == 0) {
     // Skin the render vertices themselves: at level 0 each is a cage vertex (split at UV seams).
-    g.skinnedCount_ = uint32_t(renderCount);
-    rest.resize(renderCount);
-    for (size_t r = 0; r < renderCount; ++r) {
+    g.skinnedCount_ = uint32_t(topo.renderVertexCount());
+    for (size_t r = 0; r < topo.renderVertexCount(); ++r) {
       const uint32_t control = topo.renderVertexToVertex[r];
       influences.push_back({cage.joints[control], cage.weights[control]});
-      const RenderMesh& m = g.restMesh_;
-      gpu::Vertex& v = rest[r];
-      v = positionOnlyVertex(m.positions[r]);
-      for (int c = 0; c < 3; ++c) {
-        v.normal[c] = m.normals[r][c];
-        v.tangent[c] = m.tangents[r][c];
-      }
-      v.uv[0] = m.uvs[r].x;
-      v.uv[1] = m.uvs[r].y;
-      v.tangent[3] = m.tangents[r].w;
+      rest.push_back(restVertex(g.restMesh_, r));
     }
   } else {
     g.skinnedCount_ = g.controlCount_;
@@ -107,47 +113,61 @@ Result<CharacterGeometry> CharacterGeometry::create(rhi::Device& device, const C
       influences.push_back({cage.joints[c], cage.weights[c]});
       rest.push_back(positionOnlyVertex(cage.positions[c]));
     }
-    DERMIS_ASSIGN_OR_RETURN(
-        g.skinnedCage_,
-        rhi::own(device, device.createBuffer({rest.size() * sizeof(gpu::Vertex), rhi::BufferUsage::Storage,
-                                              name + ".skinned_cage"})));
-    // The three stencil tables back to back; each keeps its closing offset so rows never straddle tables.
-    std::vector<uint32_t> offsets, indices;
-    std::vector<float> weights;
-    auto append = [&](const StencilTable& table) {
-      const uint32_t firstRow = uint32_t(offsets.size());
-      const uint32_t base = uint32_t(indices.size());
-      for (uint32_t o : table.offsets) offsets.push_back(base + o);
-      indices.insert(indices.end(), table.indices.begin(), table.indices.end());
-      weights.insert(weights.end(), table.weights.begin(), table.weights.end());
-      return firstRow;
-    };
-    append(topo.vertexStencils);
-    g.duTableRow_ = append(topo.duStencils);
-    g.dvTableRow_ = append(topo.dvStencils);
-    DERMIS_ASSIGN_OR_RETURN(g.rowOffsets_, storageBuffer(device, offsets, name + ".stencil_offsets"));
-    DERMIS_ASSIGN_OR_RETURN(g.stencilIndices_, storageBuffer(device, indices, name + ".stencil_indices"));
-    DERMIS_ASSIGN_OR_RETURN(g.stencilWeights_, storageBuffer(device, weights, name + ".stencil_weights"));
-
-    std::vector<gpu::RenderVertexInfo> info(renderCount);
-    for (size_t r = 0; r < renderCount; ++r) {
-      const uint32_t row = topo.renderVertexToVertex[r];
-      const glm::vec3 du = applyRow(topo.duStencils, row, cage.positions);
-      const glm::vec3 dv = applyRow(topo.dvStencils, row, cage.positions);
-      const glm::vec3 n = glm::normalize(glm::cross(du, dv));
-      const glm::vec4 t = g.restMesh_.tangents[r];
-      info[r].tangentCoefficients = glm::vec4(tangentCoefficients(du, dv, n, glm::vec3(t)), t.w);
-      info[r].refinedVertex = glm::uvec4(row, 0, 0, 0);
-    }
-    DERMIS_ASSIGN_OR_RETURN(g.renderVertexInfo_, storageBuffer(device, info, name + ".render_vertex_info"));
+    DERMIS_TRY(g.uploadRefinement(device, cage, name));
   }
   DERMIS_ASSIGN_OR_RETURN(g.influences_, storageBuffer(device, influences, name + ".influences"));
   DERMIS_ASSIGN_OR_RETURN(g.restVertices_, storageBuffer(device, rest, name + ".rest_vertices"));
   return g;
 }
 
+Status CharacterGeometry::uploadRefinement(rhi::Device& device, const ControlMesh& cage,
+                                           const std::string& name) {
+  const RefinedTopology& topo = topology_;
+  DERMIS_ASSIGN_OR_RETURN(
+      skinnedCage_,
+      rhi::own(device, device.createBuffer({cage.positions.size() * sizeof(gpu::Vertex),
+                                            rhi::BufferUsage::Storage, name + ".skinned_cage"})));
+  // The three stencil tables back to back; each keeps its closing offset so rows never straddle tables.
+  std::vector<uint32_t> offsets, indices;
+  std::vector<float> weights;
+  auto append = [&](const StencilTable& table) {
+    const uint32_t firstRow = uint32_t(offsets.size());
+    const uint32_t base = uint32_t(indices.size());
+    for (uint32_t o : table.offsets) offsets.push_back(base + o);
+    indices.insert(indices.end(), table.indices.begin(), table.indices.end());
+    weights.insert(weights.end(), table.weights.begin(), table.weights.end());
+    return firstRow;
+  };
+  append(topo.vertexStencils);
+  duTableRow_ = append(topo.duStencils);
+  dvTableRow_ = append(topo.dvStencils);
+  DERMIS_ASSIGN_OR_RETURN(rowOffsets_, storageBuffer(device, offsets, name + ".stencil_offsets"));
+  DERMIS_ASSIGN_OR_RETURN(stencilIndices_, storageBuffer(device, indices, name + ".stencil_indices"));
+  DERMIS_ASSIGN_OR_RETURN(stencilWeights_, storageBuffer(device, weights, name + ".stencil_weights"));
+
+  std::vector<gpu::RenderVertexInfo> info(topo.renderVertexCount());
+  for (size_t r = 0; r < info.size(); ++r) {
+    const uint32_t row = topo.renderVertexToVertex[r];
+    const glm::vec3 du = applyRow(topo.duStencils, row, cage.positions);
+    const glm::vec3 dv = applyRow(topo.dvStencils, row, cage.positions);
+    const glm::vec3 n = glm::normalize(glm::cross(du, dv));
+    const glm::vec4 t = restMesh_.tangents[r];
+    info[r].tangentCoefficients = glm::vec4(tangentCoefficients(du, dv, n, glm::vec3(t)), t.w);
+    info[r].refinedVertex = glm::uvec4(row, 0, 0, 0);
+  }
+  DERMIS_ASSIGN_OR_RETURN(renderVertexInfo_, storageBuffer(device, info, name + ".render_vertex_info"));
+  return okStatus();
+}
+
 Status CharacterGeometry::record(rhi::CommandList& list, const SkinningPass& skinning,
                                  const RefinePass& refine, std::span<const glm::mat4> jointMatrices) const {
+  DERMIS_TRY(recordSkinning(list, skinning, jointMatrices));
+  recordRefinement(list, refine);
+  return okStatus();
+}
+
+Status CharacterGeometry::recordSkinning(rhi::CommandList& list, const SkinningPass& skinning,
+                                         std::span<const glm::mat4> jointMatrices) const {
   if (!isSkinned()) return okStatus();
   if (jointMatrices.size() != jointCount_)
     return geometryError(MessageId::MeshAttributeCount, std::to_string(jointMatrices.size()) +
@@ -165,21 +185,23 @@ Status CharacterGeometry::record(rhi::CommandList& list, const SkinningPass& ski
   const rhi::BufferHandle skinTarget = isRefinedPerFrame() ? skinnedCage_.get() : mesh_.vertices.get();
   skinning.record(list, {restVertices_.get(), influences_.get(), jointMatrices_.get(), skinTarget,
                          skinnedCount_, jointCount_});
-  if (isRefinedPerFrame()) {
-    RefinePass::Inputs inputs;
-    inputs.controlVertices = skinnedCage_.get();
-    inputs.rowOffsets = rowOffsets_.get();
-    inputs.stencilIndices = stencilIndices_.get();
-    inputs.stencilWeights = stencilWeights_.get();
-    inputs.renderVertices = renderVertexInfo_.get();
-    inputs.output = mesh_.vertices.get();
-    inputs.renderVertexCount = mesh_.vertexCount;
-    inputs.positionTableRow = 0;
-    inputs.duTableRow = duTableRow_;
-    inputs.dvTableRow = dvTableRow_;
-    refine.record(list, inputs);
-  }
   return okStatus();
+}
+
+void CharacterGeometry::recordRefinement(rhi::CommandList& list, const RefinePass& refine) const {
+  if (!isRefinedPerFrame()) return;
+  RefinePass::Inputs inputs;
+  inputs.controlVertices = skinnedCage_.get();
+  inputs.rowOffsets = rowOffsets_.get();
+  inputs.stencilIndices = stencilIndices_.get();
+  inputs.stencilWeights = stencilWeights_.get();
+  inputs.renderVertices = renderVertexInfo_.get();
+  inputs.output = mesh_.vertices.get();
+  inputs.renderVertexCount = mesh_.vertexCount;
+  inputs.positionTableRow = 0;
+  inputs.duTableRow = duTableRow_;
+  inputs.dvTableRow = dvTableRow_;
+  refine.record(list, inputs);
 }
 
 }  // namespace dermis

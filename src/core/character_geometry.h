@@ -38,8 +38,16 @@ class CharacterGeometry {
   // draw. `jointMatrices` must have jointCount() finite entries.
   Status record(rhi::CommandList& list, const SkinningPass& skinning, const RefinePass& refine,
                 std::span<const glm::mat4> jointMatrices) const;
+  // The two halves of record(), for the frame's skinning and refine passes: the upload and skinning (into
+  // the cage when refined per frame), then the stencil refinement of the skinned cage (none at level 0).
+  Status recordSkinning(rhi::CommandList& list, const SkinningPass& skinning,
+                        std::span<const glm::mat4> jointMatrices) const;
+  void recordRefinement(rhi::CommandList& list, const RefinePass& refine) const;
 
  private:
+  // The skinned cage and the stencil tables that refine it per frame (level > 0).
+  Status uploadRefinement(rhi::Device& device, const ControlMesh& cage, const std::string& name);
+
   GpuMesh mesh_;
   RenderMesh restMesh_;
   RefinedTopology topology_;
