@@ -5,10 +5,14 @@ add_library(dermis STATIC
   core/character_geometry.cpp
   core/default_scene.cpp
   core/blur_kernel.cpp
-  core/character_blur.cpp
   core/diffusion_profile.cpp
   core/frame.cpp
+  core/frame_facts.cpp
+  core/frame_passes.cpp
   core/frame_plan.cpp
+  core/light_texture_inputs.cpp
+  core/profile_cache.cpp
+  core/resource_fitter.cpp
   core/frame_plan_format.cpp
   core/gpu_mesh.cpp
   core/gpu_types.cpp

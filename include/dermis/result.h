@@ -52,6 +52,9 @@ using rhi::Status;
   X(RendererTarget, 3403, "renderer.target")                      \
   X(RendererLights, 3404, "renderer.lights")                      \
   X(RendererShadow, 3405, "renderer.shadow")                      \
+  X(RendererNoCharacter, 3406, "renderer.no_character")           \
+  X(RendererNoPose, 3407, "renderer.no_pose")                     \
+  X(RendererCharacter, 3408, "renderer.character")                \
   /* integrations: 3500-3599 */                                   \
   X(EglNoDisplay, 3500, "egl.no_display")                         \
   X(EglInitialize, 3501, "egl.initialize")                        \

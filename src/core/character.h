@@ -11,8 +11,7 @@
 #include "core/character_geometry.h"
 #include "core/gpu_material.h"
 #include "core/light_texture_inputs.h"
-#include "passes/dilation_pass.h"
-#include "passes/gaussian_blur_pass.h"
+#include "core/resource_fitter.h"
 
 namespace dermis {
 
@@ -36,18 +35,14 @@ struct Character {
   // The blur's stretch map (core/character_blur.h): rasterised, and dilated with the light's band.
   float millimetresPerUnit = 1000.0f;
   double finestMmPerTexelModel = 0.0;  // StretchPass::finestMmPerTexel of the rest mesh, before modelToWorld
-  rhi::OwnedTexture stretchRaw, stretch;
-  bool stretchStale = true;                   // set by addCharacter, a changed transform and every new pose
-  uint32_t stretchBand = 0;                   // the dilation band `stretch` was made with (0: not dilated)
-  GaussianBlurPass::Scratch gaussianScratch;  // created on the first frame with a separable kernel
+  bool stretchStale = true;            // set by addCharacter, a changed transform and every new pose
+  uint32_t stretchBand = 0;            // the dilation band the stretch map was made with (0: not dilated)
 
-  // The textures the texture-space passes write, all lightWidth x lightHeight; each exists only while the
-  // frame plan uses it (the plan frees what it stops using and reallocates on a size change).
+  // The resources the texture-space passes write, named name + suffix (".light", ".dilated", ".blurred",
+  // ...), all lightWidth x lightHeight; each exists only while the frame plan's passes declare it (the fitter
+  // frees what they stop declaring and reallocates on a size change).
   uint32_t lightWidth = 0, lightHeight = 0;
-  rhi::OwnedTexture light;
-  rhi::OwnedTexture dilated;
-  rhi::OwnedTexture blurred;
-  DilationPass::SeedBuffers seeds;
+  ResourceSet resources;
 
   // Change detection: bumped by setJointMatrices and setTransform (the material cannot change after
   // addCharacter). skinnedPoseVersion is the pose the vertex buffer holds.

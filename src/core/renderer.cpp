@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/renderer_impl.h"
+#include "passes/shadow_pass.h"
 #include "passes/stretch_pass.h"
 
 namespace dermis {
@@ -15,7 +16,7 @@ Error rendererError(MessageId id, std::string message) {
 Result<Character*> Renderer::Impl::find(CharacterId id) {
   auto it = characters.find(id.value);
   if (it == characters.end())
-    return rendererError(MessageId::RendererSettings,
+    return rendererError(MessageId::RendererNoCharacter,
                          "no character with id " + std::to_string(id.value) + " (removed, or never added)");
   return &it->second;
 }
@@ -23,13 +24,6 @@ Result<Character*> Renderer::Impl::find(CharacterId id) {
 Result<const Character*> Renderer::Impl::find(CharacterId id) const {
   DERMIS_ASSIGN_OR_RETURN(Character * character, const_cast<Impl*>(this)->find(id));
   return character;
-}
-
-Result<const FinalPass*> Renderer::Impl::finalPass(const FinalPass::Config& config) {
-  const uint32_t key = FinalPass::key(config);
-  if (auto it = finalPasses.find(key); it != finalPasses.end()) return &it->second;
-  DERMIS_ASSIGN_OR_RETURN(FinalPass pass, FinalPass::create(*device, shaders, config));
-  return &finalPasses.emplace(key, std::move(pass)).first->second;
 }
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -40,9 +34,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(rhi::Device& device, const Re
   DERMIS_ASSIGN_OR_RETURN(impl->textureLight, TextureLightPass::create(device, impl->shaders));
   DERMIS_ASSIGN_OR_RETURN(impl->skinning, SkinningPass::create(device, impl->shaders));
   DERMIS_ASSIGN_OR_RETURN(impl->refine, RefinePass::create(device, impl->shaders));
-  DERMIS_ASSIGN_OR_RETURN(impl->shadow, ShadowPass::create(device, impl->shaders));
   DERMIS_ASSIGN_OR_RETURN(impl->dilation, DilationPass::create(device, impl->shaders));
-  DERMIS_ASSIGN_OR_RETURN(impl->blur, BlurStep::create(device, impl->shaders));
+  DERMIS_ASSIGN_OR_RETURN(impl->passes, makeFramePasses({device, impl->shaders, impl->skinning, impl->refine,
+                                                         impl->textureLight, impl->dilation}));
   for (TimingFrame& frame : impl->timing) {
     DERMIS_ASSIGN_OR_RETURN(frame.pool, rhi::own(device, device.createTimestampPool(2 * kMaxTimedPasses)));
   }
@@ -54,12 +48,12 @@ Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
   const uint32_t maxSize = device.info().maxTextureSize;
   for (uint32_t extent : {desc.lightTextureWidth, desc.lightTextureHeight})
     if (extent == 0 || extent > maxSize)
-      return rendererError(MessageId::RendererSettings,
+      return rendererError(MessageId::RendererCharacter,
                            "character '" + desc.name + "': light texture extent " + std::to_string(extent) +
                                " is outside 1.." + std::to_string(maxSize));
   if (desc.minLightTextureExtent > std::max(desc.lightTextureWidth, desc.lightTextureHeight) ||
       !(desc.lightTexelsPerPixel > 0.0f && std::isfinite(desc.lightTexelsPerPixel)))
-    return rendererError(MessageId::RendererSettings,
+    return rendererError(MessageId::RendererCharacter,
                          "character '" + desc.name +
                              "': minLightTextureExtent must not exceed the light texture's extent, and "
                              "lightTexelsPerPixel must be > 0");
@@ -80,14 +74,8 @@ Result<CharacterId> Renderer::addCharacter(const CharacterDesc& desc) {
   character.cagePositions = desc.cage.positions;
   character.cageJoints = desc.cage.joints;
   character.cageWeights = desc.cage.weights;
-  rhi::TextureDesc light{
-      desc.lightTextureWidth,
-      desc.lightTextureHeight,
-      1,
-      TextureLightPass::kLightFormat,
-      rhi::TextureUsage::Sampled | rhi::TextureUsage::RenderTarget | rhi::TextureUsage::CopySrc,
-      desc.name + ".light"};
-  DERMIS_ASSIGN_OR_RETURN(character.light, rhi::own(device, device.createTexture(light)));
+  DERMIS_TRY(character.resources.ensure(
+      device, lightTextureResource(character, desc.lightTextureWidth, desc.lightTextureHeight)));
   character.lightWidth = character.maxLightWidth = desc.lightTextureWidth;
   character.lightHeight = character.maxLightHeight = desc.lightTextureHeight;
   character.minLightExtent = desc.minLightTextureExtent;
@@ -108,7 +96,7 @@ Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       if (!std::isfinite(modelToWorld[c][r]))
-        return rendererError(MessageId::RendererSettings,
+        return rendererError(MessageId::RendererCharacter,
                              "character '" + character->name + "': transform is not finite");
   if (modelToWorld != character->modelToWorld) character->stretchStale = true;
   character->modelToWorld = modelToWorld;
@@ -119,16 +107,16 @@ Status Renderer::setTransform(CharacterId id, const glm::mat4& modelToWorld) {
 Status Renderer::setJointMatrices(CharacterId id, std::span<const glm::mat4> jointMatrices) {
   DERMIS_ASSIGN_OR_RETURN(Character * character, impl_->find(id));
   if (jointMatrices.size() != character->geometry.jointCount())
-    return rendererError(MessageId::RendererSettings, "character '" + character->name +
-                                                          "': " + std::to_string(jointMatrices.size()) +
-                                                          " joint matrices for a skin of " +
-                                                          std::to_string(character->geometry.jointCount()));
+    return rendererError(MessageId::RendererCharacter, "character '" + character->name +
+                                                           "': " + std::to_string(jointMatrices.size()) +
+                                                           " joint matrices for a skin of " +
+                                                           std::to_string(character->geometry.jointCount()));
   for (size_t j = 0; j < jointMatrices.size(); ++j)
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r)
         if (!std::isfinite(jointMatrices[j][c][r]))
           return rendererError(
-              MessageId::RendererSettings,
+              MessageId::RendererCharacter,
               "character '" + character->name + "': joint matrix " + std::to_string(j) + " is not finite");
   character->jointMatrices.assign(jointMatrices.begin(), jointMatrices.end());
   character->stretchStale = true;  // a new pose stretches the skin differently
@@ -138,11 +126,12 @@ Status Renderer::setJointMatrices(CharacterId id, std::span<const glm::mat4> joi
 
 Result<rhi::TextureHandle> Renderer::lightTexture(CharacterId id) const {
   DERMIS_ASSIGN_OR_RETURN(const Character* character, impl_->find(id));
-  if (!character->light)
+  const rhi::TextureHandle light = character->resources.texture(character->name + ".light");
+  if (!light)
     return rendererError(
         MessageId::RendererResource,
         "character '" + character->name + "' has no light texture: the last frame lit it directly (no blur)");
-  return character->light.get();
+  return light;
 }
 
 Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView view) const {
@@ -151,20 +140,27 @@ Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView 
     return rendererError(MessageId::RendererResource,
                          "character '" + c->name + "': the last frame produced no " + what);
   };
+  auto lightLike = [&](const char* suffix) {
+    return DebugTexture{c->resources.texture(c->name + suffix), TextureLightPass::kLightFormat, c->lightWidth,
+                        c->lightHeight};
+  };
+  const ResourceDecl* shadowMap = impl_->shared.held(ShadowPass::kMapName);
   switch (view) {
     case DebugView::LightTexture:
-      if (!c->light) return missing("light texture (lit directly in the final pass: no blur)");
-      return DebugTexture{c->light.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
+      if (!c->resources.texture(c->name + ".light"))
+        return missing("light texture (lit directly in the final pass: no blur)");
+      return lightLike(".light");
     case DebugView::DilatedLight:
       if (!c->frameHadDilation) return missing("dilated light texture (dilation off)");
-      return DebugTexture{c->dilated.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
+      return lightLike(".dilated");
     case DebugView::BlurredLight:
       if (!c->frameHadBlur) return missing("blurred light texture (blur off)");
-      return DebugTexture{c->blurred.get(), TextureLightPass::kLightFormat, c->lightWidth, c->lightHeight};
+      return lightLike(".blurred");
     case DebugView::ShadowMap:
-      if (!c->frameHadShadow) return missing("shadow map (shadows off, or no light casts shadows)");
-      return DebugTexture{impl_->shadowMap.get(), ShadowPass::kDepthFormat, impl_->shadowMapSize,
-                          impl_->shadowMapSize};
+      if (!c->frameHadShadow || !shadowMap)
+        return missing("shadow map (shadows off, or no light casts shadows)");
+      return DebugTexture{impl_->shared.texture(ShadowPass::kMapName), ShadowPass::kDepthFormat,
+                          shadowMap->width, shadowMap->height};
     case DebugView::BlurSizeMap:
       return DebugTexture{c->material.blurSize.get(), GpuMaterial::kBlurSizeFormat, c->material.blurSizeWidth,
                           c->material.blurSizeHeight};

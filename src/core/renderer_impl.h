@@ -1,24 +1,24 @@
-// The renderer's state, shared by renderer.cpp (characters, queries) and frame.cpp (recording a frame).
+// The renderer's state, shared by renderer.cpp (characters, queries), frame_plan.cpp (planning a frame) and
+// frame.cpp (recording it).
 #pragma once
 
+#include <any>
 #include <array>
 #include <map>
 #include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/character.h"
-#include "core/character_blur.h"
+#include "core/frame_graph.h"
+#include "core/profile_cache.h"
+#include "core/resource_fitter.h"
 #include "core/shader_cache.h"
-#include "core/shadow_fit.h"
 #include "dermis/frame_plan.h"
 #include "dermis/renderer.h"
 #include "passes/dilation_pass.h"
-#include "passes/final_pass.h"
 #include "passes/refine_pass.h"
-#include "passes/shadow_pass.h"
 #include "passes/skinning_pass.h"
 #include "passes/texture_light_pass.h"
 
@@ -33,15 +33,22 @@ struct TimingFrame {
   bool recorded = false;
 };
 
+// A pass the plan runs, with the config its setup declared.
+struct PlannedStep {
+  PlannedPass slot = PlannedPass::Final;
+  FramePass* pass = nullptr;
+  std::any config;
+};
 // A frame plan with what the executor needs besides it, per character in the plan's order.
 struct PlannedCharacter {
-  uint32_t id = 0;
-  std::optional<BoundingSphere> bounds;  // world space, current pose; set when the shadow pass runs
-  LightTextureInputs inputs;             // what the light texture holds once this frame is recorded
-  BlurFrame blur;                        // the blur's kernel, band and stretch map; set when it blurs
+  CharacterFacts facts;
+  std::vector<ResourceDecl> resources;  // what the character keeps
+  std::vector<PlannedStep> steps;       // the passes that run, in recording order
 };
 struct PlannedFrame {
   FramePlan plan;
+  FrameFacts facts;
+  std::vector<ResourceDecl> sharedResources;
   std::vector<PlannedCharacter> characters;
 };
 
@@ -49,20 +56,19 @@ struct Renderer::Impl {
   rhi::Device* device = nullptr;
   RendererDesc desc;
   ShaderCache shaders;
+  // Passes with more than one user (FramePassDeps).
   TextureLightPass textureLight;
   SkinningPass skinning;
   RefinePass refine;
-  ShadowPass shadow;
   DilationPass dilation;
-  BlurStep blur;  // every blur kernel and the stretch map (core/character_blur.h)
-  // Passes whose pipelines depend on settings, created the first time a frame asks for that configuration.
-  std::map<uint32_t, FinalPass> finalPasses;  // key: finalKey()
+  FramePassList passes;  // the frame graph's list (core/frame_passes.cpp)
   std::map<uint32_t, Character> characters;
   uint32_t nextId = 1;
-  // The key light's shadow map, shared by every character: each renders its shadow into it and reads it
-  // before the next does. Exists while the plan has a shadow-casting light.
-  rhi::OwnedTexture shadowMap;
-  uint32_t shadowMapSize = 0;
+  // Resources every character shares (the key light's shadow map: each renders its shadow into it and reads
+  // it before the next does), fitted to the plan's shared resources.
+  ResourceSet shared;
+  // Planning is const towards the scene; the cache of what profiles give the blur is not part of it.
+  mutable ProfileCache profiles;
 
   std::array<TimingFrame, 2> timing;  // alternate, so one frame's queries can be read while the next records
   uint32_t timingSlot = 0;
@@ -72,7 +78,6 @@ struct Renderer::Impl {
 
   Result<Character*> find(CharacterId id);
   Result<const Character*> find(CharacterId id) const;
-  Result<const FinalPass*> finalPass(const FinalPass::Config& config);
 
   // The plan for a frame (frame_plan.cpp): validates the arguments, decides per character what runs.
   Result<PlannedFrame> planFrame(const Camera& camera, std::span<const Light> lights,

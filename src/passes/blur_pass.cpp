@@ -1,9 +1,12 @@
 #include "passes/blur_pass.h"
 
+#include <map>
+
 #include <algorithm>
 #include <string>
 
 #include "core/poisson_disc.h"
+#include "passes/blur_frame_pass.h"
 #include "passes/compute_pass.h"
 
 namespace dermis {
@@ -104,6 +107,61 @@ void BlurPass::recordFragment(rhi::CommandList& list, const Inputs& inputs,
   list.bindTexture(kStretch, inputs.stretch, sampler_.get());
   list.draw(3);
   list.endRenderPass();
+}
+
+namespace {
+
+// The frame's Poisson-disc blur (BlurKernel::PoissonDisc), compute or fragment as
+// RenderSettings::blurImplementation says.
+class PoissonDiscFramePass final : public TypedFramePass<BlurPass::Options> {
+ public:
+  PlannedPass slot() const override { return PlannedPass::Blur; }
+  std::optional<std::string> declines(const FrameFacts& frame) const override {
+    return otherBlurKernel(frame, BlurKernel::PoissonDisc);
+  }
+
+ protected:
+  Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan& plan, PassSetup& setup,
+                 BlurPass::Options& options) const override {
+    plan.blurFragment = frame.poissonFragment;
+    plan.blurTaps = frame.blurs ? frame.settings.blurTaps : 0;
+    if (blurLeftOut(frame, facts, setup)) return okStatus();
+    options.variant = frame.poissonFragment ? BlurPass::Variant::Fragment : BlurPass::Variant::Compute;
+    options.taps = frame.settings.blurTaps;
+    const std::string taps = std::to_string(options.taps) + "taps";
+    if (frame.poissonFragment)
+      setup.run("blur.poisson-disc.fragment." + taps, {"blur.frag", "fullscreen.vert"});
+    else
+      setup.run("blur.poisson-disc.compute." + taps, {"blur.comp"});
+    return okStatus();
+  }
+  Status run(PassContext& context, const BlurPass::Options& options) override {
+    const uint32_t key = uint32_t(options.variant) << 16 | options.taps;
+    auto it = passes_.find(key);
+    if (it == passes_.end()) {
+      DERMIS_ASSIGN_OR_RETURN(BlurPass pass, BlurPass::create(context.device, context.shaders, options));
+      it = passes_.emplace(key, std::move(pass)).first;
+    }
+    const BlurTextures textures = blurTextures(context);
+    BlurPass::Inputs inputs;
+    inputs.source = textures.source;
+    inputs.target = textures.target;
+    inputs.stretch = textures.stretch;
+    inputs.width = context.facts.lightWidth;
+    inputs.height = context.facts.lightHeight;
+    inputs.radiusMm = context.frame.poissonRadiiMm;
+    it->second.record(context.list, inputs);
+    return okStatus();
+  }
+
+ private:
+  std::map<uint32_t, BlurPass> passes_;  // per variant and tap count, created on first use
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makePoissonDiscFramePass(const FramePassDeps&) {
+  return std::unique_ptr<FramePass>(new PoissonDiscFramePass);
 }
 
 }  // namespace dermis

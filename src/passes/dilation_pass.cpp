@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "core/frame_graph.h"
 #include "core/gpu_types.h"
 #include "passes/compute_pass.h"
 
@@ -43,13 +44,18 @@ Result<DilationPass> DilationPass::create(rhi::Device& device, ShaderCache& shad
   return pass;
 }
 
-Result<DilationPass::SeedBuffers> DilationPass::createSeedBuffers(rhi::Device& device, uint32_t width,
-                                                                  uint32_t height, const std::string& name) {
+Status DilationPass::checkSeedSize(uint32_t width, uint32_t height, const std::string& name) {
   if (width >= kMaxSide || height >= kMaxSide)
     return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings,
                      "dilation '" + name + "': " + std::to_string(width) + "x" + std::to_string(height) +
                          " texels; seeds address at most 65534 a side");
-  const uint64_t bytes = uint64_t(width) * height * sizeof(uint32_t);
+  return okStatus();
+}
+
+Result<DilationPass::SeedBuffers> DilationPass::createSeedBuffers(rhi::Device& device, uint32_t width,
+                                                                  uint32_t height, const std::string& name) {
+  DERMIS_TRY(checkSeedSize(width, height, name));
+  const uint64_t bytes = seedBytes(width, height);
   SeedBuffers buffers;
   DERMIS_ASSIGN_OR_RETURN(
       buffers.ping,
@@ -124,6 +130,60 @@ void DilationPass::recordResolveFrom(rhi::CommandList& list, const Inputs& input
   list.bindStorageTexture(kThird, inputs.target);
   dispatchTexels(list, inputs.width, inputs.height);
   list.transition(inputs.target, rhi::ResourceState::ShaderRead);
+}
+
+namespace {
+
+// The frame's dilation of the light texture past its charts, by the band the blur needs (2 texels without
+// blur); its seeds stay for the stretch map's resolve.
+class DilationFramePass final : public TypedFramePass<std::monostate> {
+ public:
+  explicit DilationFramePass(const DilationPass& pass) : pass_(pass) {}
+  PlannedPass slot() const override { return PlannedPass::Dilation; }
+
+ protected:
+  Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan&, PassSetup& setup,
+                 std::monostate&) const override {
+    if (frame.direct) {
+      setup.omit(frame.directReason);
+      return okStatus();
+    }
+    if (!frame.settings.dilation) {
+      setup.omit("dilation off (RenderSettings::dilation)");
+      return okStatus();
+    }
+    const std::string& name = facts.character->name;
+    const uint32_t w = facts.lightWidth, h = facts.lightHeight;
+    DERMIS_TRY(DilationPass::checkSeedSize(w, h, name));
+    setup.resources = {
+        textureResource(name + ".dilated", TextureLightPass::kLightFormat,
+                        rhi::TextureUsage::Storage | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc,
+                        w, h),
+        bufferResource(name + ".seeds.ping", rhi::BufferUsage::Storage, DilationPass::seedBytes(w, h)),
+        bufferResource(name + ".seeds.pong", rhi::BufferUsage::Storage, DilationPass::seedBytes(w, h))};
+    if (!facts.relights)
+      setup.omit(frame.reuseReason);
+    else
+      setup.run("dilate_seed/jump/resolve.comp",
+                {"dilate_seed.comp", "dilate_jump.comp", "dilate_resolve.comp"});
+    return okStatus();
+  }
+  Status run(PassContext& context, const std::monostate&) override {
+    const CharacterFacts& facts = context.facts;
+    pass_.record(context.list, {context.texture(".light"), context.texture(".dilated"),
+                                context.buffer(".seeds.ping"), context.buffer(".seeds.pong"),
+                                facts.lightWidth, facts.lightHeight, facts.dilationBandTexels});
+    return okStatus();
+  }
+
+ private:
+  const DilationPass& pass_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makeDilationFramePass(const FramePassDeps& deps) {
+  return std::unique_ptr<FramePass>(new DilationFramePass(deps.dilation));
 }
 
 }  // namespace dermis

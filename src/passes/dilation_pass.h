@@ -37,6 +37,12 @@ class DilationPass {
   };
   static Result<SeedBuffers> createSeedBuffers(rhi::Device& device, uint32_t width, uint32_t height,
                                                const std::string& name);
+  // createSeedBuffers' check of the size and each buffer's bytes, for buffers allocated elsewhere (the
+  // frame's resource fitter).
+  static Status checkSeedSize(uint32_t width, uint32_t height, const std::string& name);
+  static uint64_t seedBytes(uint32_t width, uint32_t height) {
+    return uint64_t(width) * height * sizeof(uint32_t);
+  }
 
   struct Inputs {
     rhi::TextureHandle source;  // the light texture: RGBA16F, Sampled usage; alpha > 0 marks chart texels

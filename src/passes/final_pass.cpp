@@ -1,10 +1,13 @@
 #include "passes/final_pass.h"
 
 #include <algorithm>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "core/frame_graph.h"
 #include "core/gpu_types.h"
+#include "core/key_light.h"
 
 namespace dermis {
 
@@ -28,11 +31,6 @@ TextureLightPass::Features directFeatures(const FinalPass::Config& config) {
   return features;
 }
 
-int keyLightIndex(std::span<const Light> lights, size_t count) {
-  for (size_t i = 0; i < count; ++i)
-    if (lights[i].castsShadows) return int(i);
-  return -1;
-}
 }  // namespace
 
 rhi::Format FinalPass::colorFormat(Output output) {
@@ -133,7 +131,7 @@ void FinalPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   uniforms.specular = glm::vec4(material.specularIntensity, material.specularExponent, material.normalScale,
                                 material.normalGreen == NormalGreen::PlusV ? 1.0f : -1.0f);
   uniforms.lightInfo =
-      glm::ivec4(int(lightCount), keyLightIndex(inputs.lights, lightCount), int(clipYSign_), 0);
+      glm::ivec4(int(lightCount), keyLightIndex(inputs.lights.first(lightCount)), int(clipYSign_), 0);
   for (size_t i = 0; i < lightCount; ++i) uniforms.lights[i] = gpu::toGpu(inputs.lights[i]);
 
   rhi::ScopedDebugLabel label(list, "dermis.final");
@@ -187,6 +185,118 @@ void FinalPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   list.drawIndexed(inputs.mesh->indexCount);
   list.endRenderPass();
   list.transition(inputs.colorTarget, rhi::ResourceState::ShaderRead);
+}
+
+namespace {
+
+// The optional features the character's final pass leaves out, each with why.
+void listOmittedFeatures(const FrameFacts& frame, const GpuMaterial& material, bool specular,
+                         std::vector<std::string>& omitted) {
+  const RenderSettings& settings = frame.settings;
+  if (material.specularIntensity <= 0.0f)
+    omitted.push_back("specular: the material's specular intensity is 0");
+  else if (!settings.specular)
+    omitted.push_back("specular: off (RenderSettings::specular)");
+  if (specular && !material.hasNormalMap)
+    omitted.push_back("bump (normal map): the material has none");
+  else if (specular && !settings.normalMap)
+    omitted.push_back("bump (normal map): off (RenderSettings::normalMap)");
+  else if (!specular && material.hasNormalMap)
+    omitted.push_back("bump (normal map): it perturbs the specular only, which is off");
+  if (!frame.keyLight) omitted.push_back("shadow test: " + frame.noShadowReason);
+  if (!frame.scatter) omitted.push_back("forward scatter: RenderSettings::forwardScatter is 0");
+  if (material.blurSizeIsOne) omitted.push_back("blur-size map: none (blur size 1)");
+}
+
+// "final+specular+normal_map+direct+shadows+pcf8+scatter+tonemap".
+std::string finalVariantName(const FinalPass::Config& config) {
+  std::string name = "final";
+  if (config.specular) name += "+specular";
+  if (config.specular && config.normalMap) name += "+normal_map";
+  if (config.directLighting) name += "+direct";
+  if (config.directLighting && config.lighting.shadows)
+    name += "+shadows+pcf" + std::to_string(config.lighting.pcfTaps);
+  if (config.directLighting && config.lighting.forwardScatter) name += "+scatter";
+  if (config.output == FinalPass::Output::ToneMappedSrgb) name += "+tonemap";
+  return name;
+}
+
+// The frame's final pass: the character drawn into the host's target, reading the last texture the
+// texture-space chain wrote (this frame or a reused one), or lighting each pixel itself without blur.
+class FinalFramePass final : public TypedFramePass<FinalPass::Config> {
+ public:
+  PlannedPass slot() const override { return PlannedPass::Final; }
+
+ protected:
+  Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan& plan, PassSetup& setup,
+                 FinalPass::Config& config) const override {
+    const GpuMaterial& material = facts.character->material;
+    config = FinalPass::configFor(material, frame.output);
+    config.specular = config.specular && frame.settings.specular;
+    listOmittedFeatures(frame, material, config.specular, plan.omittedFeatures);
+    config.normalMap = config.normalMap && frame.settings.normalMap;
+    config.directLighting = frame.direct;
+    if (frame.direct) {
+      config.lighting = facts.lighting;
+      config.lighting.blurSizeMap = false;
+    }
+    const bool shadowed = frame.direct && frame.keyLight;
+    plan.final = {config.output == FinalPass::Output::ToneMappedSrgb,
+                  config.specular,
+                  config.specular && config.normalMap,
+                  frame.direct,
+                  shadowed,
+                  frame.direct && frame.scatter,
+                  shadowed ? facts.lighting.pcfTaps : 1};
+    setup.run(finalVariantName(config),
+              {"final.vert", shaderVariant("final.frag", FinalPass::defines(config))});
+    return okStatus();
+  }
+  Status run(PassContext& context, const FinalPass::Config& config) override {
+    DERMIS_ASSIGN_OR_RETURN(const FinalPass* pass, passFor(context, config));
+    const Character& c = context.character;
+    const FrameFacts& frame = context.frame;
+    FinalPass::Inputs inputs;
+    inputs.mesh = &c.geometry.mesh();
+    inputs.material = &c.material;
+    inputs.modelToWorld = c.modelToWorld;
+    inputs.viewProjection = frame.camera.projection * frame.camera.view;
+    inputs.cameraPosition = frame.camera.position;
+    inputs.lights = frame.lights;
+    if (!config.directLighting) inputs.blurredLight = diffuse(context);
+    inputs.shadow = context.products.shadow;
+    inputs.scatterStrength = frame.settings.forwardScatter;
+    inputs.colorTarget = frame.target.color;
+    inputs.depthTarget = frame.target.depth;
+    inputs.width = frame.target.width;
+    inputs.height = frame.target.height;
+    inputs.clearColor = inputs.clearDepth = frame.target.clear && context.firstCharacter;
+    inputs.clearColorValue = frame.target.clearColor;
+    pass->record(context.list, inputs);
+    return okStatus();
+  }
+
+ private:
+  // The last texture the texture-space chain writes: blurred, else dilated, else the light.
+  static rhi::TextureHandle diffuse(const PassContext& context) {
+    if (context.facts.keepsBlurred) return context.texture(".blurred");
+    if (context.facts.keepsDilated) return context.texture(".dilated");
+    return context.texture(".light");
+  }
+  Result<const FinalPass*> passFor(PassContext& context, const FinalPass::Config& config) {
+    const uint32_t key = FinalPass::key(config);
+    if (auto it = passes_.find(key); it != passes_.end()) return &it->second;
+    DERMIS_ASSIGN_OR_RETURN(FinalPass pass, FinalPass::create(context.device, context.shaders, config));
+    return &passes_.emplace(key, std::move(pass)).first->second;
+  }
+
+  std::map<uint32_t, FinalPass> passes_;  // per pipeline key, created the first time a frame asks for it
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makeFinalFramePass(const FramePassDeps&) {
+  return std::unique_ptr<FramePass>(new FinalFramePass);
 }
 
 }  // namespace dermis

@@ -1,6 +1,7 @@
 #include "passes/gaussian_blur_pass.h"
 
 #include "core/gpu_types.h"
+#include "passes/blur_frame_pass.h"
 #include "passes/compute_pass.h"
 
 namespace dermis {
@@ -35,9 +36,8 @@ Result<GaussianBlurPass> GaussianBlurPass::create(rhi::Device& device, ShaderCac
 Result<GaussianBlurPass::Scratch> GaussianBlurPass::createScratch(rhi::Device& device, uint32_t width,
                                                                   uint32_t height, const std::string& name) {
   auto make = [&](const char* suffix) {
-    return rhi::own(device, device.createTexture({width, height, 1, kScratchFormat,
-                                                  rhi::TextureUsage::Storage | rhi::TextureUsage::Sampled,
-                                                  name + suffix}));
+    return rhi::own(device,
+                    device.createTexture({width, height, 1, kScratchFormat, kScratchUsage, name + suffix}));
   };
   Scratch scratch;
   DERMIS_ASSIGN_OR_RETURN(scratch.horizontal, make(".gaussian_horizontal"));
@@ -47,7 +47,7 @@ Result<GaussianBlurPass::Scratch> GaussianBlurPass::createScratch(rhi::Device& d
 }
 
 void GaussianBlurPass::record(rhi::CommandList& list, const Inputs& in) const {
-  const Scratch& s = *in.scratch;
+  const ScratchTextures& s = in.scratch;
   const SeparableKernel& kernel = *in.kernel;
   rhi::ScopedDebugLabel label(list, "dermis.gaussian_blur");
   list.transition(in.source, rhi::ResourceState::ShaderRead);
@@ -55,13 +55,13 @@ void GaussianBlurPass::record(rhi::CommandList& list, const Inputs& in) const {
   auto dispatch = [&](const rhi::OwnedPipeline& pipeline, rhi::TextureHandle source,
                       rhi::TextureHandle output, const gpu::GaussianBlurUniforms& uniforms) {
     list.transition(source, rhi::ResourceState::ShaderRead);
-    list.transition(s.sum.get(), rhi::ResourceState::ShaderWrite);
+    list.transition(s.sum, rhi::ResourceState::ShaderWrite);
     list.transition(output, rhi::ResourceState::ShaderWrite);
     list.bindPipeline(pipeline.get());
     list.pushUniforms(kParams, uniforms);
     list.bindTexture(kSource, source, sampler_.get());
     list.bindTexture(kStretch, in.stretch, sampler_.get());
-    list.bindStorageTexture(kSum, s.sum.get());
+    list.bindStorageTexture(kSum, s.sum);
     list.bindStorageTexture(kOutput, output);
     list.dispatch((in.width + kTile - 1) / kTile, (in.height + kTile - 1) / kTile);
   };
@@ -74,18 +74,80 @@ void GaussianBlurPass::record(rhi::CommandList& list, const Inputs& in) const {
     uniforms.identity = glm::vec4(kernel.identityWeight, 0.0f);
     uniforms.size = glm::ivec4(int(in.width), int(in.height), int(in.taps), 0);
     uniforms.mode = glm::ivec4(k == 0 ? kInit : kNone, 0, 0, 0);
-    dispatch(pass_, k == 0 ? in.source : s.step.get(), s.horizontal.get(), uniforms);
+    dispatch(pass_, k == 0 ? in.source : s.step, s.horizontal, uniforms);
     uniforms.size.w = 1;
     uniforms.mode.x = kAdd;
     if (last)
-      dispatch(last_, s.horizontal.get(), in.target, uniforms);
+      dispatch(last_, s.horizontal, in.target, uniforms);
     else
-      dispatch(pass_, s.horizontal.get(), s.step.get(), uniforms);
+      dispatch(pass_, s.horizontal, s.step, uniforms);
   }
-  list.transition(s.horizontal.get(), rhi::ResourceState::ShaderRead);
-  list.transition(s.step.get(), rhi::ResourceState::ShaderRead);
-  list.transition(s.sum.get(), rhi::ResourceState::ShaderRead);
+  list.transition(s.horizontal, rhi::ResourceState::ShaderRead);
+  list.transition(s.step, rhi::ResourceState::ShaderRead);
+  list.transition(s.sum, rhi::ResourceState::ShaderRead);
   list.transition(in.target, rhi::ResourceState::ShaderRead);
+}
+
+namespace {
+
+// The frame's separable blur, one entry per separable kernel (BlurKernel::SeparableSumOfGaussians,
+// SeparableGaussian): the kernel's steps come from the frame's facts, cached per profile.
+class SeparableBlurFramePass final : public TypedFramePass<std::monostate> {
+ public:
+  explicit SeparableBlurFramePass(BlurKernel kernel) : kernel_(kernel) {}
+  PlannedPass slot() const override { return PlannedPass::Blur; }
+  std::optional<std::string> declines(const FrameFacts& frame) const override {
+    return otherBlurKernel(frame, kernel_);
+  }
+
+ protected:
+  Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan& plan, PassSetup& setup,
+                 std::monostate&) const override {
+    plan.blurTaps = frame.blurs ? frame.settings.gaussianTaps : 0;
+    if (frame.blurs) {
+      for (const char* suffix : {".gaussian_horizontal", ".gaussian_step", ".gaussian_sum"})
+        setup.resources.push_back(
+            textureResource(facts.character->name + suffix, GaussianBlurPass::kScratchFormat,
+                            GaussianBlurPass::kScratchUsage, facts.lightWidth, facts.lightHeight));
+    }
+    if (blurLeftOut(frame, facts, setup)) return okStatus();
+    setup.run(std::string("blur.") + blurKernelName(kernel_) + "." +
+                  std::to_string(frame.settings.gaussianTaps) + "taps",
+              {"gaussian_blur.comp", shaderVariant("gaussian_blur.comp", {"DERMIS_GAUSSIAN_LAST 1"})});
+    return okStatus();
+  }
+  Status run(PassContext& context, const std::monostate&) override {
+    if (!pass_) {
+      DERMIS_ASSIGN_OR_RETURN(pass_, GaussianBlurPass::create(context.device, context.shaders));
+    }
+    const BlurTextures textures = blurTextures(context);
+    GaussianBlurPass::Inputs inputs;
+    inputs.source = textures.source;
+    inputs.stretch = textures.stretch;
+    inputs.target = textures.target;
+    inputs.scratch = {context.texture(".gaussian_horizontal"), context.texture(".gaussian_step"),
+                      context.texture(".gaussian_sum")};
+    inputs.width = context.facts.lightWidth;
+    inputs.height = context.facts.lightHeight;
+    inputs.taps = context.frame.settings.gaussianTaps;
+    inputs.kernel = &*context.facts.blur.separable;
+    pass_->record(context.list, inputs);
+    return okStatus();
+  }
+
+ private:
+  BlurKernel kernel_;
+  std::optional<GaussianBlurPass> pass_;  // created by the first frame that blurs with this kernel
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makeSeparableSumOfGaussiansFramePass(const FramePassDeps&) {
+  return std::unique_ptr<FramePass>(new SeparableBlurFramePass(BlurKernel::SeparableSumOfGaussians));
+}
+
+Result<std::unique_ptr<FramePass>> makeSeparableGaussianFramePass(const FramePassDeps&) {
+  return std::unique_ptr<FramePass>(new SeparableBlurFramePass(BlurKernel::SeparableGaussian));
 }
 
 }  // namespace dermis

@@ -21,21 +21,26 @@ namespace dermis {
 class GaussianBlurPass {
  public:
   static constexpr rhi::Format kScratchFormat = rhi::Format::RGBA32F;
+  static constexpr rhi::TextureUsage kScratchUsage = rhi::TextureUsage::Storage | rhi::TextureUsage::Sampled;
 
   static Result<GaussianBlurPass> create(rhi::Device& device, ShaderCache& shaders);
 
   // Full-precision intermediates: the horizontal result, the previous step's result and the weighted sum.
+  struct ScratchTextures {
+    rhi::TextureHandle horizontal, step, sum;
+  };
   struct Scratch {
     rhi::OwnedTexture horizontal, step, sum;
+    ScratchTextures textures() const { return {horizontal.get(), step.get(), sum.get()}; }
   };
   static Result<Scratch> createScratch(rhi::Device& device, uint32_t width, uint32_t height,
                                        const std::string& name);
 
   struct Inputs {
-    rhi::TextureHandle source;         // the dilated light texture: RGBA16F, Sampled usage
-    rhi::TextureHandle stretch;        // StretchPass's map (dilated like `source`), Sampled usage
-    rhi::TextureHandle target;         // RGBA16F, Storage usage, not `source`
-    const Scratch* scratch = nullptr;  // from createScratch(width, height)
+    rhi::TextureHandle source;   // the dilated light texture: RGBA16F, Sampled usage
+    rhi::TextureHandle stretch;  // StretchPass's map (dilated like `source`), Sampled usage
+    rhi::TextureHandle target;   // RGBA16F, Storage usage, not `source`
+    ScratchTextures scratch;     // width x height, as createScratch makes them
     uint32_t width = 0, height = 0;
     uint32_t taps = 7;  // per 1D pass: odd, kMinGaussianTaps..kMaxGaussianTaps
     const SeparableKernel* kernel = nullptr;

@@ -2,6 +2,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/frame_graph.h"
 #include "passes/compute_pass.h"
 
 namespace dermis {
@@ -48,6 +49,44 @@ void RefinePass::record(rhi::CommandList& list, const Inputs& inputs) const {
   list.bindStorageBuffer(kOutput, inputs.output);
   list.dispatch(groupsFor(inputs.renderVertexCount));
   list.transition(inputs.output, rhi::ResourceState::ShaderRead);
+}
+
+namespace {
+
+// The frame's refinement: the skinned cage refined into the render vertices by the stencil tables, whenever
+// the skinning runs on a character refined per frame.
+class RefineFramePass final : public TypedFramePass<std::monostate> {
+ public:
+  explicit RefineFramePass(const RefinePass& pass) : pass_(pass) {}
+  PlannedPass slot() const override { return PlannedPass::Refine; }
+
+ protected:
+  Status declare(const FrameFacts&, const CharacterFacts& facts, CharacterPlan&, PassSetup& setup,
+                 std::monostate&) const override {
+    const Character& c = *facts.character;
+    if (!c.geometry.isSkinned())
+      setup.omit("static mesh (refined once when added)");
+    else if (c.skinnedPoseVersion == c.poseVersion)
+      setup.omit("pose unchanged since it was last skinned");
+    else if (!c.geometry.isRefinedPerFrame())
+      setup.omit("refinement level 0: no stencil tables");
+    else
+      setup.run("refine.comp", {"refine.comp"});
+    return okStatus();
+  }
+  Status run(PassContext& context, const std::monostate&) override {
+    context.character.geometry.recordRefinement(context.list, pass_);
+    return okStatus();
+  }
+
+ private:
+  const RefinePass& pass_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makeRefineFramePass(const FramePassDeps& deps) {
+  return std::unique_ptr<FramePass>(new RefineFramePass(deps.refine));
 }
 
 }  // namespace dermis

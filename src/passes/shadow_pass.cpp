@@ -1,5 +1,6 @@
 #include "passes/shadow_pass.h"
 
+#include "core/frame_graph.h"
 #include "core/gpu_types.h"
 
 namespace dermis {
@@ -26,22 +27,18 @@ Result<ShadowPass> ShadowPass::create(rhi::Device& device, ShaderCache& shaders,
   return pass;
 }
 
-Result<rhi::OwnedTexture> ShadowPass::createShadowMap(rhi::Device& device, uint32_t size,
-                                                      const std::string& name) {
-  const uint32_t maxSize = device.info().maxTextureSize;
-  if (size == 0 || size > maxSize)
+Status ShadowPass::checkMapSize(uint32_t size, uint32_t maxTextureSize, const std::string& name) {
+  if (size == 0 || size > maxTextureSize)
     return makeError(ErrorCode::InvalidArgument, MessageId::RendererShadow,
                      "shadow map '" + name + "': size " + std::to_string(size) + " is outside 1.." +
-                         std::to_string(maxSize));
-  // CopySrc so tools and tests can read the map back.
-  rhi::TextureDesc desc{
-      size,
-      size,
-      1,
-      kDepthFormat,
-      rhi::TextureUsage::DepthTarget | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc,
-      name};
-  return rhi::own(device, device.createTexture(desc));
+                         std::to_string(maxTextureSize));
+  return okStatus();
+}
+
+Result<rhi::OwnedTexture> ShadowPass::createShadowMap(rhi::Device& device, uint32_t size,
+                                                      const std::string& name) {
+  DERMIS_TRY(checkMapSize(size, device.info().maxTextureSize, name));
+  return rhi::own(device, device.createTexture({size, size, 1, kDepthFormat, kMapUsage, name}));
 }
 
 void ShadowPass::record(rhi::CommandList& list, const Inputs& inputs) const {
@@ -64,6 +61,64 @@ void ShadowPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   list.drawIndexed(inputs.mesh->indexCount);
   list.endRenderPass();
   list.transition(inputs.target, rhi::ResourceState::ShaderRead);
+}
+
+namespace {
+
+// The key light's shadow map, shared by every character: each renders its shadow into it (fitted to its
+// bounds) and its texture-space lighting reads it before the next character's shadow overwrites it.
+class ShadowFramePass final : public TypedFramePass<std::monostate> {
+ public:
+  explicit ShadowFramePass(ShadowPass pass) : pass_(std::move(pass)) {}
+  PlannedPass slot() const override { return PlannedPass::Shadow; }
+
+  Status declareShared(const FrameFacts& frame, std::vector<ResourceDecl>& shared) const override {
+    if (!frame.keyLight) return okStatus();
+    const uint32_t size = frame.settings.shadowMapSize;
+    DERMIS_TRY(ShadowPass::checkMapSize(size, frame.maxTextureSize, ShadowPass::kMapName));
+    shared.push_back(
+        textureResource(ShadowPass::kMapName, ShadowPass::kDepthFormat, ShadowPass::kMapUsage, size, size));
+    return okStatus();
+  }
+
+ protected:
+  Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan&, PassSetup& setup,
+                 std::monostate&) const override {
+    if (!frame.keyLight)
+      setup.omit(frame.noShadowReason);
+    else if (facts.reusesLightTexture)
+      setup.omit(frame.reuseReason);
+    else
+      setup.run("shadow.vert", {"shadow.vert"});
+    return okStatus();
+  }
+  Status run(PassContext& context, const std::monostate&) override {
+    const RenderSettings& settings = context.frame.settings;
+    const BoundingSphere& bounds = *context.facts.bounds;
+    DERMIS_ASSIGN_OR_RETURN(ShadowProjection projection,
+                            fitShadowProjection(*context.frame.keyLight, bounds.center, bounds.radius));
+    TextureLightPass::Shadow& shadow = context.products.shadow;
+    shadow.map = context.shared.texture(ShadowPass::kMapName);
+    shadow.projection = projection;
+    shadow.size = settings.shadowMapSize;
+    shadow.pcfTaps = settings.shadowPcfTaps;
+    if (settings.shadowPcfTaps > 1) shadow.normalOffsetTexels = shadow.pcfRadiusTexels + 1.5f;
+    shadow.faceShadowFactor = settings.faceShadowFactor;
+    const Character& c = context.character;
+    pass_.record(context.list,
+                 {&c.geometry.mesh(), c.modelToWorld, projection.viewProjection(), shadow.map, shadow.size});
+    return okStatus();
+  }
+
+ private:
+  ShadowPass pass_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makeShadowFramePass(const FramePassDeps& deps) {
+  DERMIS_ASSIGN_OR_RETURN(ShadowPass pass, ShadowPass::create(deps.device, deps.shaders));
+  return std::unique_ptr<FramePass>(new ShadowFramePass(std::move(pass)));
 }
 
 }  // namespace dermis

@@ -22,6 +22,10 @@ namespace dermis {
 class ShadowPass {
  public:
   static constexpr rhi::Format kDepthFormat = rhi::Format::D32F;
+  // The renderer's map: one, shared by every character. CopySrc so tools and tests can read it back.
+  static constexpr const char* kMapName = "dermis.shadow";
+  static constexpr rhi::TextureUsage kMapUsage =
+      rhi::TextureUsage::DepthTarget | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc;
 
   struct Options {
     // Rasteriser depth bias (RasterState): the slope factor scales the polygon's depth slope, so surfaces
@@ -41,6 +45,8 @@ class ShadowPass {
   // a size of 0 or beyond the device's maxTextureSize.
   static Result<rhi::OwnedTexture> createShadowMap(rhi::Device& device, uint32_t size,
                                                    const std::string& name);
+  // createShadowMap's check of the size, for a map allocated elsewhere (the frame's resource fitter).
+  static Status checkMapSize(uint32_t size, uint32_t maxTextureSize, const std::string& name);
 
   struct Inputs {
     const GpuMesh* mesh = nullptr;

@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "core/frame_graph.h"
 #include "core/gpu_types.h"
+#include "core/key_light.h"
 
 namespace dermis {
 
@@ -13,12 +15,6 @@ namespace {
 constexpr uint32_t kParamsBinding = 0;
 constexpr uint32_t kShadowMapBinding = 1;
 constexpr uint32_t kBlurSizeMapBinding = 2;
-
-int keyLightIndex(std::span<const Light> lights, size_t count) {
-  for (size_t i = 0; i < count; ++i)
-    if (lights[i].castsShadows) return int(i);
-  return -1;
-}
 
 // The smallest of kPcfTapCounts >= taps (the largest for more).
 uint32_t supportedTaps(uint32_t taps) {
@@ -75,7 +71,7 @@ Result<TextureLightPass> TextureLightPass::create(rhi::Device& device, ShaderCac
 TextureLightPass::Features TextureLightPass::featuresOf(const Inputs& inputs) {
   const size_t lightCount = std::min<size_t>(inputs.lights.size(), kMaxLights);
   Features features;
-  features.shadows = !inputs.shadow.map.isNull() && keyLightIndex(inputs.lights, lightCount) >= 0;
+  features.shadows = !inputs.shadow.map.isNull() && keyLightIndex(inputs.lights.first(lightCount)) >= 0;
   features.forwardScatter = inputs.scatterStrength > 0.0f;
   features.blurSizeMap = !inputs.blurSizeMap.isNull();
   features.pcfTaps = features.shadows ? supportedTaps(inputs.shadow.pcfTaps) : 1;
@@ -152,7 +148,7 @@ void TextureLightPass::record(rhi::CommandList& list, const Inputs& inputs) cons
   uniforms.cameraPosition = glm::vec4(inputs.cameraPosition, 1.0f);
   uniforms.scatter = glm::vec4(inputs.scatterStrength, inputs.scatterF0, 0.0f, 0.0f);
   uniforms.blurSize = glm::vec4(inputs.blurSizeScale, 0.0f, 0.0f, 0.0f);
-  uniforms.options = glm::ivec4(keyLightIndex(inputs.lights, lightCount), 0, 0, 0);
+  uniforms.options = glm::ivec4(keyLightIndex(inputs.lights.first(lightCount)), 0, 0, 0);
   if (features.shadows) {
     const ShadowUniforms shadow = shadowUniforms(inputs.shadow);
     uniforms.shadowViewProjection = shadow.viewProjection;
@@ -183,6 +179,69 @@ void TextureLightPass::record(rhi::CommandList& list, const Inputs& inputs) cons
   list.drawIndexed(inputs.mesh->indexCount);
   list.endRenderPass();
   list.transition(inputs.target, rhi::ResourceState::ShaderRead);
+}
+
+ResourceDecl lightTextureResource(const Character& c, uint32_t width, uint32_t height) {
+  return textureResource(
+      c.name + ".light", TextureLightPass::kLightFormat,
+      rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc, width,
+      height);
+}
+
+namespace {
+
+// The frame's texture-space lighting into the character's light texture, with the features the frame's
+// facts give (the key light's shadow, forward scatter, the blur-size map).
+class TextureLightFramePass final : public TypedFramePass<std::monostate> {
+ public:
+  explicit TextureLightFramePass(TextureLightPass& pass) : pass_(pass) {}
+  PlannedPass slot() const override { return PlannedPass::TextureLight; }
+
+ protected:
+  Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan& plan, PassSetup& setup,
+                 std::monostate&) const override {
+    const TextureLightPass::Features& lighting = facts.lighting;
+    plan.textureLight = {lighting.shadows, lighting.forwardScatter, lighting.blurSizeMap, lighting.pcfTaps};
+    if (frame.direct) {
+      setup.omit(frame.directReason);
+      return okStatus();
+    }
+    setup.resources.push_back(lightTextureResource(*facts.character, facts.lightWidth, facts.lightHeight));
+    if (facts.reusesLightTexture)
+      setup.omit(frame.reuseReason);
+    else
+      setup.run(
+          TextureLightPass::variantName(lighting).substr(7),  // without "dermis."
+          {"texture_light.vert", shaderVariant("texture_light.frag", TextureLightPass::defines(lighting))});
+    return okStatus();
+  }
+  Status run(PassContext& context, const std::monostate&) override {
+    const Character& c = context.character;
+    TextureLightPass::Inputs light;
+    light.mesh = &c.geometry.mesh();
+    light.modelToWorld = c.modelToWorld;
+    light.lights = context.frame.lights;
+    light.target = context.texture(".light");
+    light.width = context.facts.lightWidth;
+    light.height = context.facts.lightHeight;
+    light.cameraPosition = context.frame.camera.position;
+    light.scatterStrength = context.frame.settings.forwardScatter;
+    light.shadow = context.products.shadow;
+    // A constant blur size of 1 needs no map lookup: the variant without it is compiled.
+    if (context.facts.lighting.blurSizeMap) light.blurSizeMap = c.material.blurSize.get();
+    DERMIS_TRY(pass_.prepare(context.device, context.shaders, TextureLightPass::featuresOf(light)));
+    pass_.record(context.list, light);
+    return okStatus();
+  }
+
+ private:
+  TextureLightPass& pass_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<FramePass>> makeTextureLightFramePass(const FramePassDeps& deps) {
+  return std::unique_ptr<FramePass>(new TextureLightFramePass(deps.textureLight));
 }
 
 }  // namespace dermis

@@ -37,7 +37,7 @@ struct GaussianBlurGl : LightTextureGl {
     inputs.source = source;
     inputs.stretch = stretch;
     inputs.target = target.get();
-    inputs.scratch = &scratch.value();
+    inputs.scratch = scratch.value().textures();
     inputs.width = width;
     inputs.height = height;
     inputs.taps = taps;
