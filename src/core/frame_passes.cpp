@@ -7,16 +7,24 @@
 
 namespace dermis {
 
-using MakeFramePass = Result<std::unique_ptr<FramePass>> (*)(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeSkinningFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeRefineFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeShadowFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeTextureLightFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeDilationFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makePoissonDiscFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeSeparableSumOfGaussiansFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeSeparableGaussianFramePass(const FramePassDeps&);
-Result<std::unique_ptr<FramePass>> makeFinalFramePass(const FramePassDeps&);
+// The list: one entry per implementation, in recording order. Entry X(Name) is makeNameFramePass, defined in
+// the pass's own file.
+#define DERMIS_FRAME_PASSES(X) \
+  X(Skinning)                  \
+  X(Refine)                    \
+  X(Shadow)                    \
+  X(TextureLight)              \
+  X(Dilation)                  \
+  X(Stretch)                   \
+  X(PoissonDisc)               \
+  X(SeparableSumOfGaussians)   \
+  X(SeparableGaussian)         \
+  X(Final)
+
+#define DERMIS_DECLARE_FRAME_PASS(name) \
+  Result<std::unique_ptr<FramePass>> make##name##FramePass(const FramePassDeps&);
+DERMIS_FRAME_PASSES(DERMIS_DECLARE_FRAME_PASS)
+#undef DERMIS_DECLARE_FRAME_PASS
 
 namespace {
 
@@ -76,23 +84,19 @@ class StretchFramePass final : public TypedFramePass<uint32_t> {  // config: the
   const DilationPass& dilation_;
 };
 
+}  // namespace
+
 Result<std::unique_ptr<FramePass>> makeStretchFramePass(const FramePassDeps& deps) {
   DERMIS_ASSIGN_OR_RETURN(StretchPass pass, StretchPass::create(deps.device, deps.shaders));
   return std::unique_ptr<FramePass>(new StretchFramePass(std::move(pass), deps.dilation));
 }
 
-constexpr MakeFramePass kFramePasses[] = {
-    makeSkinningFramePass,
-    makeRefineFramePass,
-    makeShadowFramePass,
-    makeTextureLightFramePass,
-    makeDilationFramePass,
-    makeStretchFramePass,
-    makePoissonDiscFramePass,
-    makeSeparableSumOfGaussiansFramePass,
-    makeSeparableGaussianFramePass,
-    makeFinalFramePass,
-};
+namespace {
+
+using MakeFramePass = Result<std::unique_ptr<FramePass>> (*)(const FramePassDeps&);
+#define DERMIS_FRAME_PASS_FACTORY(name) make##name##FramePass,
+constexpr MakeFramePass kFramePasses[] = {DERMIS_FRAME_PASSES(DERMIS_FRAME_PASS_FACTORY)};
+#undef DERMIS_FRAME_PASS_FACTORY
 
 }  // namespace
 
