@@ -109,3 +109,9 @@ dermis_add_test(dermis_device_faults_mock_tests LABEL unit
 dermis_add_test(dermis_device_faults_gl_tests LABEL gl
   SOURCES device_faults_gl_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_gl dermis::egl dermis::glad)
+
+# The frame graph's resource fitter and profile cache (no GPU). Uses internal headers.
+dermis_add_test(dermis_frame_graph_mock_tests LABEL unit
+  SOURCES frame_graph_mock_test.cpp
+  LIBRARIES dermis::dermis dermis::rhi_mock)
+target_include_directories(dermis_frame_graph_mock_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
