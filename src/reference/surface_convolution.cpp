@@ -46,12 +46,8 @@ Error settingsError(std::string message) {
   return makeError(ErrorCode::InvalidArgument, MessageId::ReferenceSettings, std::move(message));
 }
 
-}  // namespace
-
-Result<SurfaceConvolution> SurfaceConvolution::create(const DiffusionProfile& profile,
-                                                      const SurfaceSamples& samples,
-                                                      std::span<const glm::dvec3> irradiance,
-                                                      double spacingMm, double cutoffFraction) {
+Status checkArguments(const DiffusionProfile& profile, const SurfaceSamples& samples,
+                      std::span<const glm::dvec3> irradiance, double spacingMm, double cutoffFraction) {
   DERMIS_TRY(validateProfile(profile));
   if (!(cutoffFraction > 0.0 && cutoffFraction < 1.0))
     return settingsError("cut-off fraction must be in (0, 1)");
@@ -60,7 +56,16 @@ Result<SurfaceConvolution> SurfaceConvolution::create(const DiffusionProfile& pr
   if (irradiance.size() != samples.size() || samples.normals.size() != samples.size() ||
       samples.areasMm2.size() != samples.size())
     return settingsError("one irradiance value, normal and area per sample is needed");
+  return okStatus();
+}
 
+}  // namespace
+
+Result<SurfaceConvolution> SurfaceConvolution::create(const DiffusionProfile& profile,
+                                                      const SurfaceSamples& samples,
+                                                      std::span<const glm::dvec3> irradiance,
+                                                      double spacingMm, double cutoffFraction) {
+  DERMIS_TRY(checkArguments(profile, samples, irradiance, spacingMm, cutoffFraction));
   SurfaceConvolution c;
   c.profile_ = profile;
   const glm::dvec3 radius = profile.radiusHolding(cutoffFraction);
