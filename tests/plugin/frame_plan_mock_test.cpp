@@ -2,6 +2,7 @@
 // passes (debug labels, pipelines, draws, dispatches) and allocations the plan says, and what changed since
 // the last frame decides what is recorded again.
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -483,6 +484,64 @@ TEST_F(PlanOnMock, DescribeListsPassesReasonsResourcesAndVariants) {
         "final.frag[DERMIS_SPECULAR 1,DERMIS_NORMAL_MAP 1,DERMIS_DIRECT_LIGHT 1]",
         "planned resource memory: 0.00 MiB"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+}
+
+TEST_F(PlanOnMock, EachBlurKernelsEntryServesItsKernelWithItsShadersAndScratch) {
+  add(headDesc("head"));
+  struct Case {
+    BlurKernel kernel;
+    const char* variant;
+    const char* shader;
+    bool scratch;
+  };
+  for (const Case& c :
+       {Case{BlurKernel::PoissonDisc, "blur.poisson-disc.compute.16taps", "blur.comp", false},
+        Case{BlurKernel::SeparableSumOfGaussians, "blur.separable-sum-of-gaussians.7taps",
+             "gaussian_blur.comp", true},
+        Case{BlurKernel::SeparableGaussian, "blur.separable-gaussian.7taps", "gaussian_blur.comp", true}}) {
+    settings.blurKernel = c.kernel;
+    const Recorded frame = record();
+    const CharacterPlan& p = frame.plan.characters[0];
+    EXPECT_EQ(p.pass(PlannedPass::Blur).variant, c.variant);
+    EXPECT_EQ(p.blurKernel, c.kernel);
+    EXPECT_TRUE(contains(frame.plan.shaderVariants, c.shader)) << describe(frame.plan);
+    bool scratch = false;
+    for (const PlannedResource& r : p.resources) scratch = scratch || r.name == "head.gaussian_sum";
+    EXPECT_EQ(scratch, c.scratch) << c.variant;
+    EXPECT_EQ(liveTextures(".gaussian_sum").size(), c.scratch ? 1u : 0u) << c.variant;
+  }
+}
+
+TEST_F(PlanOnMock, BlurOffLeavesTheBlurOutWhicheverKernelIsSelected) {
+  add(headDesc("head"));
+  settings.blur = false;
+  for (BlurKernel kernel : {BlurKernel::PoissonDisc, BlurKernel::SeparableSumOfGaussians,
+                            BlurKernel::SeparableGaussian, BlurKernel(kBlurKernelCount)}) {
+    settings.blurKernel = kernel;
+    auto plan = renderer->plan(camera, lights, settings, target());
+    ASSERT_TRUE(plan.ok()) << plan.error().describe();
+    const CharacterPlan& p = plan.value().characters[0];
+    EXPECT_FALSE(p.runs(PlannedPass::Blur));
+    EXPECT_EQ(p.pass(PlannedPass::Blur).omittedBecause, "blur off (RenderSettings::blur)");
+    EXPECT_EQ(p.blurKernel, kernel);
+    EXPECT_EQ(p.blurTaps, 0u);
+  }
+}
+
+TEST_F(PlanOnMock, AMissingCharacterOrPoseHasItsOwnMessageId) {
+  const CharacterId absent{12345};
+  const Status moved = renderer->setTransform(absent, glm::mat4(1.0f));
+  ASSERT_FALSE(moved.ok());
+  EXPECT_EQ(moved.error().id, uint32_t(MessageId::RendererNoCharacter));
+  auto unposed = renderer->addCharacter(skinnedHeadDesc("unposed", 0));
+  ASSERT_TRUE(unposed.ok()) << unposed.error().describe();
+  auto plan = renderer->plan(camera, lights, settings, target());
+  ASSERT_FALSE(plan.ok());
+  EXPECT_EQ(plan.error().id, uint32_t(MessageId::RendererNoPose));
+  const glm::mat4 notFinite(std::numeric_limits<float>::infinity());
+  const Status posed = renderer->setJointMatrices(unposed.value(), std::span(&notFinite, 1));
+  ASSERT_FALSE(posed.ok());
+  EXPECT_EQ(posed.error().id, uint32_t(MessageId::RendererCharacter));
 }
 
 }  // namespace
