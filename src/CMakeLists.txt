@@ -22,6 +22,7 @@ add_library(dermis STATIC
   passes/refine_pass.cpp
   passes/skinning_pass.cpp
   passes/texture_light_pass.cpp
+  passes/texel_surface_map.cpp
   core/gpu_material.cpp
   core/procedural_textures.cpp
   passes/final_pass.cpp

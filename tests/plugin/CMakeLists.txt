@@ -109,3 +109,9 @@ dermis_add_test(dermis_device_faults_mock_tests LABEL unit
 dermis_add_test(dermis_device_faults_gl_tests LABEL gl
   SOURCES device_faults_gl_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_gl dermis::egl dermis::glad)
+
+# The texel -> surface map's CPU build against a brute-force search (no GPU). Uses internal headers.
+dermis_add_test(dermis_texel_surface_map_tests LABEL unit
+  SOURCES texel_surface_map_test.cpp
+  LIBRARIES dermis::dermis)
+target_include_directories(dermis_texel_surface_map_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
