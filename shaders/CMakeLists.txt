@@ -3,6 +3,7 @@
 set(DERMIS_ENTRY_SHADERS
     texture_light.vert
     texture_light.frag
+    texture_light.comp
     skinning.comp
     refine.comp
     final.vert

@@ -1,20 +1,7 @@
 #version 450
-// Texture-space lighting, fragment stage: the irradiance of up to three lights at one texel, and its blur size.
-// Features are compiled in by define (TextureLightPass::Features), so a variant carries only the code and
-// bindings it uses:
-//   DERMIS_SHADOWS          the key light's diffuse is shadow-tested (binding 1: its shadow map, compare sampler)
-//                           with DERMIS_PCF_TAPS taps (shadow.glsl)
-//   DERMIS_FORWARD_SCATTER  every light adds forward scatter (lights.glsl), which depends on the camera position
-//   DERMIS_BLUR_SIZE_MAP    alpha = blur-size map (binding 2, red) times a scale, instead of 1
-#include "include/dermis/math.glsl"
-#include "include/dermis/skin_irradiance.glsl"
-#include "include/dermis/texture_light_params.glsl"
-#ifdef DERMIS_SHADOWS
-layout(binding = 1) uniform sampler2DShadow shadowMap;
-#endif
-#ifdef DERMIS_BLUR_SIZE_MAP
-layout(binding = 2) uniform sampler2D blurSizeMap;
-#endif
+// Texture-space lighting, fragment stage: the irradiance of up to three lights at one texel, and its blur size
+// (include/dermis/texture_light.glsl, shared with the compute form texture_light.comp).
+#include "include/dermis/texture_light.glsl"
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -23,23 +10,5 @@ layout(location = 2) in vec2 uv;
 layout(location = 0) out vec4 outLight;
 
 void main() {
-  vec3 normal = dermisSafeNormalize(worldNormal, vec3(0.0, 0.0, 1.0));
-  vec3 toView = normal;
-#ifdef DERMIS_FORWARD_SCATTER
-  toView = dermisSafeNormalize(params.cameraPosition.xyz - worldPosition, normal);
-#endif
-  float keyFactor = 1.0;
-#ifdef DERMIS_SHADOWS
-  keyFactor = dermisKeyLightFactor(shadowMap, params.lights[params.options.x], params.shadowViewProjection,
-                                   params.shadow, params.shadowFilter.x, worldPosition, normal);
-#endif
-  vec3 irradiance = dermisSkinIrradiance(params.lights, params.lightCount.x, params.options.x, keyFactor,
-                                         worldPosition, normal, toView, params.scatter.xy);
-  // Alpha marks coverage (texels no triangle touched keep the clear's alpha 0, which dilation uses) and carries
-  // the blur size, never below DERMIS_MIN_BLUR_SIZE on a covered texel.
-  float blurSize = 1.0;
-#ifdef DERMIS_BLUR_SIZE_MAP
-  blurSize = dermisClampBlurSize(texture(blurSizeMap, uv).r * params.blurSize.x);
-#endif
-  outLight = vec4(min(irradiance, vec3(DERMIS_LIGHT_TEXTURE_MAX)), blurSize);
+  outLight = dermisLightTexel(worldPosition, worldNormal, uv);
 }

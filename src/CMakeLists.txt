@@ -23,6 +23,7 @@ add_library(dermis STATIC
   passes/skinning_pass.cpp
   passes/texture_light_pass.cpp
   passes/texel_surface_map.cpp
+  passes/texture_light_compute_pass.cpp
   core/gpu_material.cpp
   core/procedural_textures.cpp
   passes/final_pass.cpp

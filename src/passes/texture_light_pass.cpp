@@ -63,12 +63,10 @@ Result<TextureLightPass> TextureLightPass::create(rhi::Device& device, ShaderCac
   DERMIS_TRY(pass.prepare(device, shaders, Features{}));
   // Outside the map (which the fit makes hold the whole character) reads as depth 1, lit.
   DERMIS_ASSIGN_OR_RETURN(pass.shadowSampler_, rhi::own(device, device.createSampler(shadowSamplerDesc())));
-  rhi::SamplerDesc blurSize;
-  blurSize.debugName = "dermis.texture_light.blur_size_linear";
-  DERMIS_ASSIGN_OR_RETURN(pass.blurSizeLinear_, rhi::own(device, device.createSampler(blurSize)));
-  blurSize.minFilter = blurSize.magFilter = blurSize.mipFilter = rhi::Filter::Nearest;
-  blurSize.debugName = "dermis.texture_light.blur_size_nearest";
-  DERMIS_ASSIGN_OR_RETURN(pass.blurSizeNearest_, rhi::own(device, device.createSampler(blurSize)));
+  DERMIS_ASSIGN_OR_RETURN(pass.blurSizeLinear_,
+                          rhi::own(device, device.createSampler(blurSizeSamplerDesc(rhi::Filter::Linear))));
+  DERMIS_ASSIGN_OR_RETURN(pass.blurSizeNearest_,
+                          rhi::own(device, device.createSampler(blurSizeSamplerDesc(rhi::Filter::Nearest))));
   return pass;
 }
 
@@ -118,6 +116,34 @@ rhi::SamplerDesc TextureLightPass::shadowSamplerDesc() {
   return shadow;
 }
 
+rhi::SamplerDesc TextureLightPass::blurSizeSamplerDesc(rhi::Filter filter) {
+  rhi::SamplerDesc blurSize;
+  blurSize.minFilter = blurSize.magFilter = blurSize.mipFilter = filter;
+  blurSize.debugName = filter == rhi::Filter::Nearest ? "dermis.texture_light.blur_size_nearest"
+                                                      : "dermis.texture_light.blur_size_linear";
+  return blurSize;
+}
+
+gpu::TextureLightUniforms TextureLightPass::uniformsOf(const Inputs& inputs) {
+  const size_t lightCount = std::min<size_t>(inputs.lights.size(), kMaxLights);
+  gpu::TextureLightUniforms uniforms{};
+  uniforms.model = inputs.modelToWorld;
+  uniforms.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(inputs.modelToWorld))));
+  for (size_t i = 0; i < lightCount; ++i) uniforms.lights[i] = gpu::toGpu(inputs.lights[i]);
+  uniforms.lightCount = glm::ivec4(int(lightCount), 0, 0, 0);
+  uniforms.cameraPosition = glm::vec4(inputs.cameraPosition, 1.0f);
+  uniforms.scatter = glm::vec4(inputs.scatterStrength, inputs.scatterF0, 0.0f, 0.0f);
+  uniforms.blurSize = glm::vec4(inputs.blurSizeScale, 0.0f, 0.0f, 0.0f);
+  uniforms.options = glm::ivec4(keyLightIndex(inputs.lights, lightCount), 0, 0, 0);
+  if (featuresOf(inputs).shadows) {
+    const ShadowUniforms shadow = shadowUniforms(inputs.shadow);
+    uniforms.shadowViewProjection = shadow.viewProjection;
+    uniforms.shadow = shadow.shadow;
+    uniforms.shadowFilter = shadow.filter;
+  }
+  return uniforms;
+}
+
 Status TextureLightPass::prepare(rhi::Device& device, ShaderCache& shaders, Features features) {
   rhi::OwnedPipeline& slot = pipelines_[features.index()];
   if (slot) return okStatus();
@@ -143,22 +169,7 @@ Status TextureLightPass::prepare(rhi::Device& device, ShaderCache& shaders, Feat
 
 void TextureLightPass::record(rhi::CommandList& list, const Inputs& inputs) const {
   const Features features = featuresOf(inputs);
-  const size_t lightCount = std::min<size_t>(inputs.lights.size(), kMaxLights);
-  gpu::TextureLightUniforms uniforms{};
-  uniforms.model = inputs.modelToWorld;
-  uniforms.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(inputs.modelToWorld))));
-  for (size_t i = 0; i < lightCount; ++i) uniforms.lights[i] = gpu::toGpu(inputs.lights[i]);
-  uniforms.lightCount = glm::ivec4(int(lightCount), 0, 0, 0);
-  uniforms.cameraPosition = glm::vec4(inputs.cameraPosition, 1.0f);
-  uniforms.scatter = glm::vec4(inputs.scatterStrength, inputs.scatterF0, 0.0f, 0.0f);
-  uniforms.blurSize = glm::vec4(inputs.blurSizeScale, 0.0f, 0.0f, 0.0f);
-  uniforms.options = glm::ivec4(keyLightIndex(inputs.lights, lightCount), 0, 0, 0);
-  if (features.shadows) {
-    const ShadowUniforms shadow = shadowUniforms(inputs.shadow);
-    uniforms.shadowViewProjection = shadow.viewProjection;
-    uniforms.shadow = shadow.shadow;
-    uniforms.shadowFilter = shadow.filter;
-  }
+  const gpu::TextureLightUniforms uniforms = uniformsOf(inputs);
 
   rhi::ScopedDebugLabel label(list, variantName(features));
   list.transition(inputs.mesh->vertices.get(), rhi::ResourceState::VertexBuffer);

@@ -29,6 +29,7 @@
 #include <glm/glm.hpp>
 
 #include "core/gpu_mesh.h"
+#include "core/gpu_types.h"
 #include "core/shader_cache.h"
 #include "core/shadow_fit.h"
 #include "dermis/lights.h"
@@ -111,6 +112,10 @@ class TextureLightPass {
   static ShadowUniforms shadowUniforms(const Shadow& shadow);
   // The compare sampler every shadow lookup uses: border depth 1 (lit) outside the map.
   static rhi::SamplerDesc shadowSamplerDesc();
+  // The blur-size map's sampler for Inputs::blurSizeFilter.
+  static rhi::SamplerDesc blurSizeSamplerDesc(rhi::Filter filter);
+  // The uniform block of `inputs` (texture_light_params.glsl), shared with TextureLightComputePass.
+  static gpu::TextureLightUniforms uniformsOf(const Inputs& inputs);
 
   // Compiles and keeps the variant for `features` (a no-op once it exists); a pcfTaps not in kPcfTapCounts is
   // rounded up as featuresOf does. `shaders` must be a cache on the pass's device.

@@ -115,3 +115,9 @@ dermis_add_test(dermis_texel_surface_map_tests LABEL unit
   SOURCES texel_surface_map_test.cpp
   LIBRARIES dermis::dermis)
 target_include_directories(dermis_texel_surface_map_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
+# The compute texture-space lighting pass against the raster pass on OpenGL. Uses internal headers.
+dermis_add_test(dermis_texture_light_compute_gl_tests LABEL gl
+  SOURCES texture_light_compute_gl_test.cpp
+  LIBRARIES dermis_test_reference dermis::egl dermis_checked_gl_device)
+target_include_directories(dermis_texture_light_compute_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
