@@ -5,7 +5,6 @@
 // Gutter texels light the surface extrapolated past their chart, their blur size read at the nearest point of
 // the triangle; empty texels get (0, 0, 0, 0), as the raster pass's clear leaves them.
 #include "include/dermis/texture_light.glsl"
-#include "include/dermis/vertex_buffer.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -13,7 +12,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #define DERMIS_TEXEL_EMPTY 0xFFFFFFFFu
 #define DERMIS_TEXEL_GUTTER 0x80000000u
 
-layout(std430, binding = 3) readonly buffer Vertices { float vertices[]; };
+// The posed vertices (vertex_buffer.glsl's 12 floats) as three vec4s each: position.xyz normal.x | normal.yz uv |
+// tangent, so a vertex is two 16-byte loads rather than eight scalar ones.
+layout(std430, binding = 3) readonly buffer Vertices { vec4 vertices[]; };
 layout(std430, binding = 4) readonly buffer Triangles { uint triangleVertices[]; };
 // Per texel, row 0 first: x triangle (| DERMIS_TEXEL_GUTTER) or DERMIS_TEXEL_EMPTY, y packHalf2x16(b1, b2).
 layout(std430, binding = 5) readonly buffer TexelSurfaces { uvec2 texelSurfaces[]; };
@@ -33,22 +34,15 @@ void main() {
   vec3 b = vec3(1.0 - b12.x - b12.y, b12);
   uint i0 = triangleVertices[3u * triangle], i1 = triangleVertices[3u * triangle + 1u],
        i2 = triangleVertices[3u * triangle + 2u];
-  vec3 position = b.x * DERMIS_READ_VEC3(vertices, i0, DERMIS_OFFSET_POSITION) +
-                  b.y * DERMIS_READ_VEC3(vertices, i1, DERMIS_OFFSET_POSITION) +
-                  b.z * DERMIS_READ_VEC3(vertices, i2, DERMIS_OFFSET_POSITION);
-  vec3 normal = b.x * DERMIS_READ_VEC3(vertices, i0, DERMIS_OFFSET_NORMAL) +
-                b.y * DERMIS_READ_VEC3(vertices, i1, DERMIS_OFFSET_NORMAL) +
-                b.z * DERMIS_READ_VEC3(vertices, i2, DERMIS_OFFSET_NORMAL);
+  vec4 p0 = vertices[3u * i0], p1 = vertices[3u * i1], p2 = vertices[3u * i2];
+  vec4 q0 = vertices[3u * i0 + 1u], q1 = vertices[3u * i1 + 1u], q2 = vertices[3u * i2 + 1u];
+  vec3 position = b.x * p0.xyz + b.y * p1.xyz + b.z * p2.xyz;
+  vec3 normal = b.x * vec3(p0.w, q0.xy) + b.y * vec3(p1.w, q1.xy) + b.z * vec3(p2.w, q2.xy);
   // The blur-size map is authored on the charts only: gutter texels read it inside their triangle (their
   // barycentrics clamped to it and renormalised), covered ones where they are.
   vec3 inside = max(b, vec3(0.0));
   inside /= max(inside.x + inside.y + inside.z, 1e-20);
-  vec2 blurSizeUv = inside.x * vec2(vertices[i0 * DERMIS_VERTEX_FLOATS + DERMIS_OFFSET_UV],
-                                    vertices[i0 * DERMIS_VERTEX_FLOATS + DERMIS_OFFSET_UV + 1]) +
-                    inside.y * vec2(vertices[i1 * DERMIS_VERTEX_FLOATS + DERMIS_OFFSET_UV],
-                                    vertices[i1 * DERMIS_VERTEX_FLOATS + DERMIS_OFFSET_UV + 1]) +
-                    inside.z * vec2(vertices[i2 * DERMIS_VERTEX_FLOATS + DERMIS_OFFSET_UV],
-                                    vertices[i2 * DERMIS_VERTEX_FLOATS + DERMIS_OFFSET_UV + 1]);
+  vec2 blurSizeUv = inside.x * q0.zw + inside.y * q1.zw + inside.z * q2.zw;
   vec3 worldPosition = (params.model * vec4(position, 1.0)).xyz;
   vec3 worldNormal = mat3(params.normalMatrix) * normal;
   imageStore(lightTexture, texel, dermisLightTexel(worldPosition, worldNormal, blurSizeUv));

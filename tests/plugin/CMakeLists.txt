@@ -116,8 +116,19 @@ dermis_add_test(dermis_texel_surface_map_tests LABEL unit
   LIBRARIES dermis::dermis)
 target_include_directories(dermis_texel_surface_map_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
-# The compute texture-space lighting pass against the raster pass on OpenGL. Uses internal headers.
+# The compute texture-space lighting pass against the raster pass, on any device: on OpenGL here, on Vulkan in
+# tests/vulkan. Uses internal headers.
+add_library(dermis_texture_light_compute_support STATIC texture_light_compute_support.cpp)
+target_include_directories(dermis_texture_light_compute_support PUBLIC "${PROJECT_SOURCE_DIR}/src"
+                                                                       "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis_texture_light_compute_support PUBLIC dermis_test_reference dermis_test_support)
+dermis_set_warnings(dermis_texture_light_compute_support)
 dermis_add_test(dermis_texture_light_compute_gl_tests LABEL gl
   SOURCES texture_light_compute_gl_test.cpp
-  LIBRARIES dermis_test_reference dermis::egl dermis_checked_gl_device)
-target_include_directories(dermis_texture_light_compute_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+  LIBRARIES dermis_texture_light_compute_support dermis::egl)
+
+# Not a test: prints the raster and compute texture-space lighting's wall-clock times (docs/performance.md).
+add_executable(dermis_texture_light_timing texture_light_timing.cpp)
+target_include_directories(dermis_texture_light_timing PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(dermis_texture_light_timing PRIVATE dermis::dermis dermis_checked_gl_device)
+dermis_set_warnings(dermis_texture_light_timing)

@@ -1,327 +1,36 @@
-// The compute texture-space lighting pass (TextureLightComputePass) on OpenGL (llvmpipe) against the raster
-// TextureLightPass it replaces, texel by texel on the refined default head, for each feature combination;
-// its gutter against the lighting of the extrapolated surface computed on the CPU; empty texels zero.
-//
-// Tolerance: that of the GL/Vulkan parity tests (tests/vulkan/parity_test.cpp): a channel agrees when
-// |compute - raster| <= 2e-3 + 1e-2 * |raster|. Every texel both passes cover must agree; texels that only
-// one of them covers (centres within a rounding of a chart's outline, where the map's snapped edge test and
-// the rasteriser decide differently) are at most 0.2% of the covered ones.
-#include <cmath>
-#include <cstdio>
-#include <optional>
-#include <vector>
-
+// The compute texture-space lighting pass against the raster pass on OpenGL (llvmpipe); what is compared and
+// how closely is in texture_light_compute_support.h. The same checks run on Vulkan (lavapipe) in
+// tests/vulkan/texture_light_compute_test.cpp.
 #include <gtest/gtest.h>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "checked_gl_device.h"
-#include "core/shader_cache.h"
-#include "core/shadow_fit.h"
-#include "dermis/default_scene.h"
-#include "dermis/readback.h"
-#include "dermis/subdiv.h"
-#include "passes/shadow_pass.h"
-#include "passes/texel_surface_map.h"
-#include "passes/texture_light_compute_pass.h"
-#include "passes/texture_light_pass.h"
-#include "poison.h"
-#include "texture_light_reference.h"
+#include "texture_light_compute_support.h"
 
 namespace dermis {
 namespace {
-
-constexpr float kPoison = -7.0f;  // exact in half float; no irradiance or blur size is negative
-constexpr uint32_t kWidth = 256, kHeight = 192;  // non-square catches swapped axes
-constexpr uint32_t kBand = 4;
-constexpr uint32_t kShadowSize = 512;
-constexpr float kAbsolute = 2e-3f, kRelative = 1e-2f;
-constexpr double kMaxCoverageDisagreement = 0.002;
-
-bool agrees(float compute, float raster) {
-  return std::abs(compute - raster) <= kAbsolute + kRelative * std::abs(raster);
-}
-
-std::vector<Light> sceneLights(bool keyCastsShadows) {
-  // From above and behind, so the brow and the ears cast shadows the default head's convex cage can show.
-  Light key;
-  key.direction = {0.2f, 1.0f, -0.5f};
-  key.color = {1.0f, 0.9f, 0.8f};
-  key.intensity = 0.8f;
-  key.castsShadows = keyCastsShadows;
-  Light point;
-  point.type = LightType::Point;
-  point.position = {-0.25f, 0.05f, 0.3f};
-  point.color = {0.3f, 0.5f, 1.0f};
-  point.intensity = 0.04f;
-  Light back;  // behind the head, so forward scatter shows at the silhouette seen from the front
-  back.direction = {0.1f, 0.2f, -1.0f};
-  back.color = {1.0f, 0.6f, 0.5f};
-  back.intensity = 0.6f;
-  return {key, point, back};
-}
-
-glm::mat4 sceneModel() {
-  return glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.02f, -0.01f, 0.05f)), 0.4f,
-                     glm::normalize(glm::vec3(0.2f, 1.0f, 0.1f)));
-}
-
-RenderMesh refinedHead(uint32_t level) {
-  const ControlMesh cage = makeDefaultHeadCage();
-  SubdivOptions options;
-  options.level = level;
-  auto topology = refine(cage, options);
-  EXPECT_TRUE(topology.ok()) << topology.error().describe();
-  if (!topology.ok()) return {};
-  auto mesh = evaluate(topology.value(), cage.positions, cage.uvs);
-  EXPECT_TRUE(mesh.ok()) << mesh.error().describe();
-  return mesh.ok() ? mesh.value() : RenderMesh{};
-}
-
-struct Scene {
-  const char* name;
-  bool shadows = false;
-  uint32_t pcfTaps = 1;
-  float scatter = 0.0f;
-  bool blurSizeMap = false;
-};
 
 struct ComputeLightGl : ::testing::Test {
   void SetUp() override {
     auto created = test::createCheckedGlDevice();
     ASSERT_TRUE(created.ok()) << created.error().describe();
     gl = std::move(created.value());
-    shaders = std::make_unique<ShaderCache>(device());
-    auto raster = TextureLightPass::create(device(), *shaders);
-    ASSERT_TRUE(raster.ok()) << raster.error().describe();
-    rasterPass.emplace(std::move(raster.value()));
-    auto compute = TextureLightComputePass::create(device(), *shaders);
-    ASSERT_TRUE(compute.ok()) << compute.error().describe();
-    computePass.emplace(std::move(compute.value()));
-    auto shadow = ShadowPass::create(device(), *shaders);
-    ASSERT_TRUE(shadow.ok()) << shadow.error().describe();
-    shadowPass.emplace(std::move(shadow.value()));
-
-    mesh = refinedHead(1);
-    auto uploaded = GpuMesh::upload(device(), mesh, "head");
-    ASSERT_TRUE(uploaded.ok()) << uploaded.error().describe();
-    gpuMesh = std::move(uploaded.value());
-    auto built = buildTexelSurfaceMap(mesh.uvs, mesh.indices, kWidth, kHeight, kBand);
-    ASSERT_TRUE(built.ok()) << built.error().describe();
-    map = std::move(built.value());
-    auto gpuMapped = GpuTexelSurfaceMap::upload(device(), map, mesh.indices, "head");
-    ASSERT_TRUE(gpuMapped.ok()) << gpuMapped.error().describe();
-    gpuMap = std::move(gpuMapped.value());
-
-    using Usage = rhi::TextureUsage;
-    rasterTarget = texture(Usage::RenderTarget | Usage::Sampled | Usage::CopySrc, "test.light_raster");
-    // RenderTarget only so the test can poison it.
-    computeTarget =
-        texture(Usage::Storage | Usage::RenderTarget | Usage::Sampled | Usage::CopySrc, "test.light_compute");
-    auto shadowMapTexture = ShadowPass::createShadowMap(device(), kShadowSize, "test.shadow");
-    ASSERT_TRUE(shadowMapTexture.ok()) << shadowMapTexture.error().describe();
-    shadowMap = std::move(shadowMapTexture.value());
-    blurSizes = blurSizeMap();
+    harness.emplace();
+    harness->setUp(*gl.device);
   }
-
-  rhi::Device& device() { return *gl.device; }
-
-  rhi::OwnedTexture texture(rhi::TextureUsage usage, const char* name) {
-    auto created = rhi::own(
-        device(), device().createTexture({kWidth, kHeight, 1, TextureLightPass::kLightFormat, usage, name}));
-    EXPECT_TRUE(created.ok()) << created.error().describe();
-    return created.ok() ? std::move(created.value()) : rhi::OwnedTexture{};
-  }
-
-  // A smooth R32F map in [0.2, 1.4], sampled linearly: a real blur-size map's look.
-  rhi::OwnedTexture blurSizeMap() {
-    constexpr uint32_t kSide = 64;
-    std::vector<float> values(kSide * kSide);
-    for (uint32_t y = 0; y < kSide; ++y)
-      for (uint32_t x = 0; x < kSide; ++x)
-        values[y * kSide + x] = 0.8f + 0.6f * std::sin(0.2f * float(x)) * std::cos(0.15f * float(y));
-    auto created = rhi::own(
-        device(),
-        device().createTexture({kSide, kSide, 1, rhi::Format::R32F,
-                                rhi::TextureUsage::Sampled | rhi::TextureUsage::CopyDst, "test.blur_size"}));
-    EXPECT_TRUE(created.ok()) << created.error().describe();
-    if (!created.ok()) return {};
-    EXPECT_TRUE(device().writeTexture(created->get(), 0, std::as_bytes(std::span(values))).ok());
-    return std::move(created.value());
-  }
-
-  TextureLightPass::Inputs inputsFor(const Scene& scene) {
-    lights = sceneLights(scene.shadows);
-    TextureLightPass::Inputs inputs;
-    inputs.mesh = &gpuMesh;
-    inputs.modelToWorld = sceneModel();
-    inputs.lights = lights;
-    inputs.width = kWidth;
-    inputs.height = kHeight;
-    inputs.cameraPosition = {0.5f, 0.05f, -0.4f};
-    inputs.scatterStrength = scene.scatter;
-    if (scene.shadows) {
-      auto sphere = boundingSphere(mesh.positions, inputs.modelToWorld);
-      EXPECT_TRUE(sphere.ok());
-      auto projection = fitShadowProjection(lights[0], sphere->center, sphere->radius);
-      EXPECT_TRUE(projection.ok());
-      inputs.shadow.map = shadowMap.get();
-      inputs.shadow.projection = projection.value();
-      inputs.shadow.size = kShadowSize;
-      inputs.shadow.pcfTaps = scene.pcfTaps;
-      inputs.shadow.normalOffsetTexels = scene.pcfTaps > 1 ? 2.5f : 2.0f;
-    }
-    if (scene.blurSizeMap) {
-      inputs.blurSizeMap = blurSizes.get();
-      inputs.blurSizeScale = 1.5f;
-    }
-    return inputs;
-  }
-
-  // Records the shadow pass when the scene has one, then the raster or the compute pass into its poisoned
-  // target, and reads it back.
-  TexturePixels run(TextureLightPass::Inputs inputs, bool compute) {
-    inputs.target = compute ? computeTarget.get() : rasterTarget.get();
-    test::poisonTexture(device(), inputs.target, kPoison);
-    const TextureLightPass::Features features = TextureLightPass::featuresOf(inputs);
-    EXPECT_TRUE(compute ? computePass->prepare(device(), *shaders, features).ok()
-                        : rasterPass->prepare(device(), *shaders, features).ok());
-    auto list = device().createCommandList();
-    EXPECT_TRUE(list.ok());
-    if (!list.ok()) return {};
-    if (features.shadows)
-      shadowPass->record(*list.value(),
-                         {&gpuMesh, inputs.modelToWorld, inputs.shadow.projection.viewProjection(),
-                          inputs.shadow.map, inputs.shadow.size});
-    if (compute)
-      computePass->record(*list.value(), {inputs, &gpuMap});
-    else
-      rasterPass->record(*list.value(), inputs);
-    auto submitted = device().submit(*list.value());
-    EXPECT_TRUE(submitted.ok()) << submitted.error().describe();
-    auto pixels = readTexture(device(), inputs.target, kWidth, kHeight, TextureLightPass::kLightFormat);
-    EXPECT_TRUE(pixels.ok()) << pixels.error().describe();
-    return pixels.ok() ? std::move(pixels.value()) : TexturePixels{};
-  }
-
   egl::HeadlessGl gl;
-  std::unique_ptr<ShaderCache> shaders;
-  std::optional<TextureLightPass> rasterPass;
-  std::optional<TextureLightComputePass> computePass;
-  std::optional<ShadowPass> shadowPass;
-  RenderMesh mesh;
-  GpuMesh gpuMesh;
-  TexelSurfaceMap map;
-  GpuTexelSurfaceMap gpuMap;
-  rhi::OwnedTexture rasterTarget, computeTarget, shadowMap, blurSizes;
-  std::vector<Light> lights;
+  std::optional<test::ComputeLightHarness> harness;  // after the device: destroyed before it
 };
 
-const Scene kScenes[] = {{"plain"},
-                         {"shadows", true},
-                         {"shadows+pcf8+scatter", true, 8, 0.6f},
-                         {"scatter+blur_size_map", false, 1, 0.6f, true},
-                         {"shadows+pcf16+scatter+blur_size_map", true, 16, 0.6f, true}};
-
 TEST_F(ComputeLightGl, MatchesTheRasterPassOnEveryTexelBothCover) {
-  TexturePixels plain;
-  for (const Scene& scene : kScenes) {
-    SCOPED_TRACE(scene.name);
-    const TextureLightPass::Inputs inputs = inputsFor(scene);
-    const TexturePixels raster = run(inputs, false), compute = run(inputs, true);
-    ASSERT_EQ(raster.values.size(), size_t(kWidth) * kHeight * 4);
-    ASSERT_EQ(compute.values.size(), raster.values.size());
-    if (plain.values.empty()) plain = raster;
-    size_t both = 0, onlyOne = 0, disagreeing = 0, badEmpty = 0, unwritten = 0, featureShows = 0;
-    float worst = 0.0f;
-    for (uint32_t y = 0; y < kHeight; ++y) {
-      for (uint32_t x = 0; x < kWidth; ++x) {
-        const size_t i = (size_t(y) * kWidth + x) * 4;
-        const float *r = &raster.values[i], *c = &compute.values[i];
-        const TexelSurfaceMap::Kind kind = map.decode(x, y).kind;
-        for (int k = 0; k < 4; ++k) unwritten += !std::isfinite(c[k]) || c[k] == kPoison;
-        if (kind == TexelSurfaceMap::Kind::Empty)
-          for (int k = 0; k < 4; ++k) badEmpty += c[k] != 0.0f;
-        const bool rasterCovered = r[3] > 0.0f, mapCovered = kind == TexelSurfaceMap::Kind::Covered;
-        if (rasterCovered != mapCovered) ++onlyOne;
-        if (!rasterCovered || !mapCovered) continue;
-        ++both;
-        bool differs = false, differsFromPlain = false;
-        for (int k = 0; k < 4; ++k) differsFromPlain |= std::abs(r[k] - plain.values[i + k]) > 0.01f;
-        featureShows += differsFromPlain;
-        for (int k = 0; k < 4; ++k) {
-          differs |= !agrees(c[k], r[k]);
-          worst = std::max(worst, std::abs(c[k] - r[k]));
-        }
-        disagreeing += differs;
-      }
-    }
-    std::printf("  %s: %zu texels both cover, %zu only one, %zu disagreeing, largest difference %g\n",
-                scene.name, both, onlyOne, disagreeing, double(worst));
-    EXPECT_EQ(unwritten, 0u);
-    EXPECT_EQ(badEmpty, 0u);
-    EXPECT_EQ(disagreeing, 0u) << "largest channel difference " << worst;
-    EXPECT_GT(both, size_t(kWidth) * kHeight / 3);
-    EXPECT_LE(double(onlyOne), kMaxCoverageDisagreement * double(both));
-    if (&scene != &kScenes[0]) {
-      EXPECT_GT(featureShows, both / 100) << "the scene's features should show";
-    }
-  }
+  harness->expectComputeMatchesRaster();
 }
 
-// Gutter texels light the posed surface extrapolated to their own centres in their nearest chart texel's
-// triangle: the CPU lights that point (double precision, the map's decoded barycentrics) for comparison.
 TEST_F(ComputeLightGl, GutterTexelsLightTheExtrapolatedSurface) {
-  const Scene scene{"scatter", false, 1, 0.6f};
-  const TextureLightPass::Inputs inputs = inputsFor(scene);
-  const TexturePixels compute = run(inputs, true);
-  ASSERT_EQ(compute.values.size(), size_t(kWidth) * kHeight * 4);
-  const glm::dmat4 model(inputs.modelToWorld);
-  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(model)));
-  test::ReferenceFeatures features;
-  features.cameraPosition = glm::dvec3(inputs.cameraPosition);
-  features.scatterStrength = inputs.scatterStrength;
-  features.scatterF0 = inputs.scatterF0;
-  size_t gutter = 0, disagreeing = 0, nonZeroRing = 0;
-  for (uint32_t y = 0; y < kHeight; ++y) {
-    for (uint32_t x = 0; x < kWidth; ++x) {
-      const TexelSurfaceMap::Surface surface = map.decode(x, y);
-      if (surface.kind != TexelSurfaceMap::Kind::Gutter) continue;
-      ++gutter;
-      glm::dvec3 position(0.0), normal(0.0);
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t v = mesh.indices[size_t(surface.triangle) * 3 + k];
-        position += double(surface.barycentrics[k]) * glm::dvec3(mesh.positions[v]);
-        normal += double(surface.barycentrics[k]) * glm::dvec3(mesh.normals[v]);
-      }
-      const glm::dvec3 world = glm::dvec3(model * glm::dvec4(position, 1.0));
-      normal = normalMatrix * normal;
-      normal = glm::length(normal) > 1e-12 ? glm::normalize(normal) : glm::dvec3(0.0, 0.0, 1.0);
-      const glm::dvec3 expected = test::referenceIrradiance(lights, world, normal, features);
-      const float* c = &compute.values[(size_t(y) * kWidth + x) * 4];
-      bool differs = c[3] != 1.0f;
-      for (int k = 0; k < 3; ++k) differs |= !agrees(c[k], float(expected[k]));
-      disagreeing += differs;
-      nonZeroRing += c[0] + c[1] + c[2] > 0.0f;
-    }
-  }
-  std::printf("  %zu gutter texels, %zu disagreeing, %zu lit\n", gutter, disagreeing, nonZeroRing);
-  EXPECT_GT(gutter, 1000u);
-  EXPECT_EQ(disagreeing, 0u);
-  EXPECT_GT(nonZeroRing, gutter / 2) << "the gutter should carry light, not the clear's black";
+  harness->expectGutterLightsTheExtrapolatedSurface();
 }
 
 TEST_F(ComputeLightGl, AnUnpreparedVariantFailsTheList) {
-  TextureLightPass::Inputs inputs = inputsFor({"scatter", false, 1, 0.5f});
-  inputs.target = computeTarget.get();
-  EXPECT_FALSE(computePass->isPrepared(TextureLightPass::featuresOf(inputs)));
-  EXPECT_TRUE(computePass->isPrepared({}));
-  auto list = device().createCommandList();
-  ASSERT_TRUE(list.ok());
-  computePass->record(*list.value(), {inputs, &gpuMap});
-  EXPECT_FALSE(list.value()->status().ok());
-  EXPECT_FALSE(device().submit(*list.value()).ok());
-  EXPECT_EQ(TextureLightComputePass::variantName({true, true, true, 8}),
-            "dermis.texture_light_compute+shadows+scatter+blur_size_map+pcf8");
+  harness->expectAnUnpreparedVariantFailsTheList();
 }
 
 }  // namespace

@@ -19,6 +19,12 @@ dermis_add_test(dermis_vulkan_parity_tests LABEL vulkan
   SOURCES vulkan_test_support.cpp parity_test.cpp
   LIBRARIES dermis::dermis dermis::rhi_vulkan dermis::egl dermis_vulkan_test_shaders)
 
+# The compute texture-space lighting pass against the raster pass on lavapipe (tests/plugin's support, shared
+# with the GL tests).
+dermis_add_test(dermis_vulkan_texture_light_compute_tests LABEL vulkan
+  SOURCES vulkan_test_support.cpp texture_light_compute_test.cpp
+  LIBRARIES dermis_texture_light_compute_support dermis::rhi_vulkan dermis_vulkan_test_shaders)
+
 # A host owning its device: Dermis records a frame into the host's command buffer (integrations/vulkan).
 dermis_add_test(dermis_vulkan_host_tests LABEL vulkan
   SOURCES vulkan_test_support.cpp host_test.cpp
