@@ -68,7 +68,6 @@ int64_t floorDiv(int64_t a, int64_t b) {
 // Vulkan's top-left rule with y along v, for an edge a -> b of a triangle whose interior lies on the edge's
 // positive side: a top edge is horizontal with the interior below (larger y), a left edge has the interior
 // towards +x. Centres on such edges are covered; on others they are not.
-
 bool isTopLeft(Fixed a, Fixed b) {
   const int64_t dx = b.x - a.x, dy = b.y - a.y;
   return (dy == 0 && dx > 0) || dy < 0;

@@ -8,7 +8,9 @@
 // inside it after its UVs are snapped to 1/256 texel (the sub-texel precision of llvmpipe and lavapipe), a
 // centre exactly on an edge counting for top and left edges only, as Vulkan's rule does with y along v
 // (GL leaves the tie rule to the driver). Where triangles overlap in UV space the last in index order wins,
-// as the raster pass's primitive-ordered writes do. Barycentrics are those of the unsnapped UVs.
+// as the raster pass's primitive-ordered writes do; triangles of zero area cover nothing. Barycentrics are
+// those of the unsnapped UVs. (UVs more than about 128 map sides from the origin are clamped before
+// snapping.)
 //
 // Gutter: a texel no triangle covers but within `gutterBandTexels` (Euclidean, texel centre to texel centre)
 // of a covered one takes the nearest covered texel's triangle, with its own centre's barycentrics in that

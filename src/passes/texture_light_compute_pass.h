@@ -27,7 +27,8 @@ class TextureLightComputePass {
 
   struct Inputs {
     // As for TextureLightPass, except: `mesh` supplies only its posed vertices (the map's triangles replace
-    // its indices); `target` needs Storage usage (RenderTarget is not needed) and the map's size.
+    // its indices); `target` needs Storage usage (RenderTarget is not needed); width x height must be the
+    // map's size (the shader indexes the map by the target's size, so the caller keeps them equal).
     TextureLightPass::Inputs light;
     const GpuTexelSurfaceMap* map = nullptr;  // built from the mesh's UVs and indices
   };
