@@ -3,6 +3,7 @@
 add_library(dermis_rhi_gl STATIC
   src/barriers.cpp
   src/buffers.cpp
+  src/compatibility.cpp
   src/debug_output.cpp
   src/device.cpp
   src/execute.cpp
@@ -11,6 +12,7 @@ add_library(dermis_rhi_gl STATIC
   src/gl_util.cpp
   src/host_state.cpp
   src/loader.cpp
+  src/neutral_state.cpp
   src/pipelines.cpp
   src/queries.cpp
   src/samplers.cpp

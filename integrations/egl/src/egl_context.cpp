@@ -51,6 +51,10 @@ class Attempt {
   bool initialised_ = false;
 };
 
+const char* profileName(GlProfile profile) {
+  return profile == GlProfile::Compatibility ? "compatibility" : "core";
+}
+
 Error failure(MessageId id, std::string message) {
   return makeError(ErrorCode::Backend, id, std::move(message));
 }
@@ -84,7 +88,9 @@ Result<EGLContext> createContext(EGLDisplay display, EGLConfig config, const Hea
     attributes[n++] = desc.minorVersion;
     if (desc.majorVersion > 3 || (desc.majorVersion == 3 && desc.minorVersion >= 2)) {
       attributes[n++] = EGL_CONTEXT_OPENGL_PROFILE_MASK;
-      attributes[n++] = EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT;
+      attributes[n++] = desc.profile == GlProfile::Compatibility
+                            ? EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT
+                            : EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT;
     }
     if (desc.debug) {
       attributes[n++] = EGL_CONTEXT_FLAGS_KHR;
@@ -102,7 +108,8 @@ Result<EGLContext> createContext(EGLDisplay display, EGLConfig config, const Hea
     if (!robust) break;
   }
   return failure(MessageId::EglContext, "OpenGL " + std::to_string(desc.majorVersion) + "." +
-                                            std::to_string(desc.minorVersion) + " core: " + errors);
+                                            std::to_string(desc.minorVersion) + " " +
+                                            profileName(desc.profile) + ": " + errors);
 }
 
 // Surfaceless first (EGL_KHR_surfaceless_context); otherwise, or if that fails, a 1x1 pbuffer.
@@ -179,7 +186,8 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessC
     }
   }
   std::string message = "no headless EGL display could make an OpenGL " + std::to_string(desc.majorVersion) +
-                        "." + std::to_string(desc.minorVersion) + " core context current";
+                        "." + std::to_string(desc.minorVersion) + " " + profileName(desc.profile) +
+                        " context current";
   message += tried.empty() ? std::string(": no EGL display was found") : tried;
   if (!notes.empty()) message += "\n  (" + notes.substr(0, notes.size() - 2) + ")";
   return failure(furthest, std::move(message));

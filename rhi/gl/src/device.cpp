@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <string>
 
+#include "compatibility.h"
 #include "gl_device_impl.h"
 #include "loader.h"
 
@@ -11,7 +12,9 @@ Result<std::unique_ptr<Device>> createDevice(const GlDeviceDesc& desc) {
   // The table is large (over a thousand pointers): keep it off the stack.
   auto table = std::make_unique<GladGLContext>();
   DERMIS_TRY(loadGl(*table, desc.getProcAddress));
-  auto device = std::make_unique<GlDevice>(*table, desc.log);
+  CompatibilityGl compatibility;
+  DERMIS_TRY(loadCompatibilityGl(*table, desc.getProcAddress, compatibility));
+  auto device = std::make_unique<GlDevice>(*table, compatibility, desc.log);
   DERMIS_TRY(device->initialise(desc.debugOutput));
   return std::unique_ptr<Device>(std::move(device));
 }
@@ -43,7 +46,8 @@ uint32_t nativeTexture(const Device& device, TextureHandle texture) {
   return object ? object->name : 0;
 }
 
-GlDevice::GlDevice(const GladGLContext& gl, LogCallback log) : gl_(gl), log_(std::move(log)) {}
+GlDevice::GlDevice(const GladGLContext& gl, const CompatibilityGl& compatibility, LogCallback log)
+    : gl_(gl), compatibility_(compatibility), log_(std::move(log)) {}
 
 GlDevice::~GlDevice() {
   // After a reset the context's objects died with it, and a truly lost context must not be driven further.

@@ -20,7 +20,8 @@ class Executor {
 
   Status run() {
     // Everything below may change is the host's again when run() returns.
-    HostStateScope host(gl_, device_.limits().maxDrawBuffers, TouchedBindings::of(list_));
+    HostStateScope host(gl_, device_.compatibility(), device_.limits().maxDrawBuffers,
+                        TouchedBindings::of(list_));
     // The RHI's clip space is [0, 1] depth (DeviceInfo::depthZeroToOne) with GL's bottom-left origin.
     gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     resetState();
@@ -297,7 +298,7 @@ class Executor {
     const GlTexture& texture = *device_.object(c.src);
     const GlBuffer& buffer = *device_.object(c.dst);
     // Into the buffer as a pixel-pack target: the copy stays on the GPU, no host round trip.
-    PixelStoreScope pack(gl_, PixelStoreScope::Direction::Pack);
+    PixelStoreScope pack(gl_, device_.compatibility(), PixelStoreScope::Direction::Pack);
     gl_.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer.name);
     const auto space = GLsizei(std::min<uint64_t>(buffer.desc.size - c.dstOffset, uint64_t(INT32_MAX)));
     auto* offset = reinterpret_cast<void*>(uintptr_t(c.dstOffset));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "barriers.h"
+#include "compatibility.h"
 #include "debug_output.h"
 #include "dermis/rhi/common/command_recorder.h"
 #include "dermis/rhi/common/object_lookup.h"
@@ -67,7 +68,7 @@ struct GlQueryPool {
 
 class GlDevice final : public Device {
  public:
-  GlDevice(const GladGLContext& gl, LogCallback log);
+  GlDevice(const GladGLContext& gl, const CompatibilityGl& compatibility, LogCallback log);
   ~GlDevice() override;
 
   // Queries limits and strings, installs debug output. Called once, right after construction.
@@ -113,6 +114,8 @@ class GlDevice final : public Device {
                                                   "the context's stack",
                                                   "the context's debug group stack"};
   const GladGLContext& gl() const { return gl_; }
+  // The compatibility-only functions; null on a core-profile context.
+  const CompatibilityGl* compatibility() const { return compatibility_.TexEnvf ? &compatibility_ : nullptr; }
   const Limits& limits() const { return limits_; }
   uint32_t debugErrors() const { return debug_.errorCount(); }
   void log(LogLevel level, MessageId id, std::string_view text) const { emitLog(log_, level, id, text); }
@@ -135,6 +138,8 @@ class GlDevice final : public Device {
   // Why host texture `name` does not match `desc` (its target, format, mip sizes, base level, swizzle);
   // empty when it does.
   std::string importProblem(GLuint name, const TextureDesc& desc) const;
+  // The target `name` was created with (GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, ...).
+  GLenum textureTarget(GLuint name) const;
   // Marks the device lost if the context reports a reset (the caller has just run GL work).
   Status checkReset();
   // Logs HandleStale for a destroy() of a handle that is not live.
@@ -143,6 +148,7 @@ class GlDevice final : public Device {
   void deleteAll();
 
   GladGLContext gl_;
+  CompatibilityGl compatibility_;
   LogCallback log_;
   DeviceInfo info_;
   Limits limits_;

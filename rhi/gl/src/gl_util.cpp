@@ -58,7 +58,9 @@ void labelObject(const GladGLContext& gl, GLenum identifier, GLuint name, const 
   gl.ObjectLabel(identifier, name, length, label.data());
 }
 
-PixelStoreScope::PixelStoreScope(const GladGLContext& gl, Direction direction) : gl_(gl) {
+PixelStoreScope::PixelStoreScope(const GladGLContext& gl, const CompatibilityGl* compatibility,
+                                 Direction direction)
+    : gl_(gl), compatibility_(compatibility) {
   const bool pack = direction == Direction::Pack;
   // Alignment first: it is the one parameter set to 1; every other one goes to 0 (GL_FALSE for the two
   // byte-order flags). Compressed block sizes of 0 make compressed transfers ignore the row parameters.
@@ -94,12 +96,22 @@ PixelStoreScope::PixelStoreScope(const GladGLContext& gl, Direction direction) :
   }
   gl_.GetIntegerv(pack ? GL_PIXEL_PACK_BUFFER_BINDING : GL_PIXEL_UNPACK_BUFFER_BINDING, &savedBuffer_);
   gl_.BindBuffer(bufferTarget_, 0);
+  if (!compatibility_) return;
+  for (size_t i = 0; i < kPixelTransferParameters.size(); ++i) {
+    gl_.GetFloatv(kPixelTransferParameters[i].name, &transfer_[i]);
+    if (transfer_[i] != kPixelTransferParameters[i].identity)
+      compatibility_->PixelTransferf(kPixelTransferParameters[i].name, kPixelTransferParameters[i].identity);
+  }
 }
 
 PixelStoreScope::~PixelStoreScope() {
   for (int i = 0; i < kParameters; ++i)
     if (saved_[size_t(i)] != (i == 0 ? 1 : 0)) gl_.PixelStorei(names_[size_t(i)], saved_[size_t(i)]);
   gl_.BindBuffer(bufferTarget_, GLuint(savedBuffer_));
+  if (!compatibility_) return;
+  for (size_t i = 0; i < kPixelTransferParameters.size(); ++i)
+    if (transfer_[i] != kPixelTransferParameters[i].identity)
+      compatibility_->PixelTransferf(kPixelTransferParameters[i].name, transfer_[i]);
 }
 
 }  // namespace dermis::rhi::gl

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "compatibility.h"
 #include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
@@ -32,11 +33,12 @@ using common::describe;
 // Sets tightly packed rows (alignment 1, no row length, image height or skips, native byte order, no
 // compressed block sizes) and no pixel buffer for transfers in one direction, restoring the host's values on
 // destruction. Hosts commonly leave GL_UNPACK_ALIGNMENT at 4 or a pixel-unpack buffer bound; either would
-// corrupt our transfers.
+// corrupt our transfers. On compatibility contexts (`compatibility` not null) the pixel transfer scales,
+// biases and colour map go to the identity as well: they apply to texture uploads and readbacks there.
 class PixelStoreScope {
  public:
   enum class Direction { Pack, Unpack };
-  PixelStoreScope(const GladGLContext& gl, Direction direction);
+  PixelStoreScope(const GladGLContext& gl, const CompatibilityGl* compatibility, Direction direction);
   ~PixelStoreScope();
   PixelStoreScope(const PixelStoreScope&) = delete;
   PixelStoreScope& operator=(const PixelStoreScope&) = delete;
@@ -44,6 +46,8 @@ class PixelStoreScope {
  private:
   static constexpr int kParameters = 12;
   const GladGLContext& gl_;
+  const CompatibilityGl* compatibility_;
+  std::array<GLfloat, kPixelTransferParameters.size()> transfer_{};
   std::array<GLenum, kParameters> names_{};
   std::array<GLint, kParameters> saved_{};
   GLenum bufferTarget_;

@@ -35,8 +35,12 @@ TouchedBindings TouchedBindings::of(const RecordedList& list) {
   return touched;
 }
 
-HostStateScope::HostStateScope(const GladGLContext& gl, uint32_t drawBuffers, TouchedBindings touched)
-    : gl_(gl), touched_(std::move(touched)) {
+HostStateScope::HostStateScope(const GladGLContext& gl, const CompatibilityGl* compatibility,
+                               uint32_t drawBuffers, TouchedBindings touched)
+    : gl_(gl),
+      compatibility_(compatibility != nullptr),
+      touched_(std::move(touched)),
+      neutral_(gl, compatibility, touched_.textureUnits) {
   for (size_t i = 0; i < kExecutorCapabilities.size(); ++i)
     capabilities_[i] = gl_.IsEnabled(kExecutorCapabilities[i]);
   scissorTest_ = gl_.IsEnabledi(GL_SCISSOR_TEST, 0);
@@ -107,8 +111,13 @@ HostStateScope::~HostStateScope() {
   else
     gl_.Disablei(GL_SCISSOR_TEST, 0);
   gl_.ClipControl(GLenum(clipOrigin_), GLenum(clipDepthMode_));
-  // Core profiles set both faces at once; both values are equal there.
-  gl_.PolygonMode(GL_FRONT_AND_BACK, GLenum(polygonMode_[0]));
+  // Core profiles set both faces at once (both values are equal there); compatibility ones may differ.
+  if (compatibility_ && polygonMode_[0] != polygonMode_[1]) {
+    gl_.PolygonMode(GL_FRONT, GLenum(polygonMode_[0]));
+    gl_.PolygonMode(GL_BACK, GLenum(polygonMode_[1]));
+  } else {
+    gl_.PolygonMode(GL_FRONT_AND_BACK, GLenum(polygonMode_[0]));
+  }
   gl_.ProvokingVertex(GLenum(provokingVertex_));
   gl_.CullFace(GLenum(cullFace_));
   gl_.FrontFace(GLenum(frontFace_));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gl_device_impl.h"
+#include "neutral_state.h"
 
 namespace dermis::rhi::gl {
 
@@ -55,7 +56,9 @@ inline constexpr std::array<GLenum, 21> kExecutorCapabilities = {GL_STENCIL_TEST
 class HostStateScope {
  public:
   // `drawBuffers`: how many draw-buffer indices the executor sets blend and colour-mask state for.
-  HostStateScope(const GladGLContext& gl, uint32_t drawBuffers, TouchedBindings touched);
+  // `compatibility`: the device's compatibility functions, null on a core context.
+  HostStateScope(const GladGLContext& gl, const CompatibilityGl* compatibility, uint32_t drawBuffers,
+                 TouchedBindings touched);
   ~HostStateScope();
   HostStateScope(const HostStateScope&) = delete;
   HostStateScope& operator=(const HostStateScope&) = delete;
@@ -84,12 +87,14 @@ class HostStateScope {
                       const std::vector<BufferBinding>& saved);
 
   const GladGLContext& gl_;
+  const bool compatibility_;
   TouchedBindings touched_;
+  NeutralStateScope neutral_;  // after touched_, whose texture units it reads
 
   std::array<GLboolean, kExecutorCapabilities.size()> capabilities_{};
   GLboolean scissorTest_ = GL_FALSE;  // index 0
   GLint clipOrigin_ = 0, clipDepthMode_ = 0;
-  std::array<GLint, 2> polygonMode_{};
+  std::array<GLint, 2> polygonMode_{};  // front, back (set apart on compatibility contexts only)
   GLint provokingVertex_ = 0;
   GLint cullFace_ = 0, frontFace_ = 0;
   GLfloat polygonOffsetFactor_ = 0.0f, polygonOffsetUnits_ = 0.0f;

@@ -11,8 +11,8 @@ namespace {
 // clang-format off
 #define DERMIS_GL_FUNCTIONS(X) \
   X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindBufferBase) X(BindBufferRange) X(BindFramebuffer) \
-  X(BindImageTexture) X(BindSampler) X(BindTexture) X(BindTextureUnit) X(BindVertexArray) X(BlendEquationi) \
-  X(BlendEquationSeparatei) X(BlendFunci) X(BlendFuncSeparatei) X(CheckNamedFramebufferStatus) \
+  X(BindImageTexture) X(BindSampler) X(BindTexture) X(BindTextures) X(BindTextureUnit) X(BindVertexArray) X(BlendEquationi) \
+  X(BlendEquationSeparatei) X(BlendFunci) X(BlendFuncSeparatei) X(CheckNamedFramebufferStatus) X(ClampColor) \
   X(ClearNamedFramebufferfv) X(ClipControl) X(ColorMaski) X(CompileShader) X(CompressedTextureSubImage2D) \
   X(CopyImageSubData) X(CopyNamedBufferSubData) X(CreateBuffers) X(CreateFramebuffers) X(CreateProgram) \
   X(CreateQueries) X(CreateSamplers) X(CreateShader) X(CreateTextures) X(CreateVertexArrays) X(CullFace) \

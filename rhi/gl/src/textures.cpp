@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "dermis/rhi/common/description_checks.h"
 #include "formats.h"
@@ -18,7 +19,78 @@ std::string hex(GLint value) {
   return text;
 }
 
+// Every texture target with a binding query, for telling which one a texture was created with.
+constexpr std::array<std::pair<GLenum, GLenum>, 11> kTargetBindings = {{
+    {GL_TEXTURE_1D, GL_TEXTURE_BINDING_1D},
+    {GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D},
+    {GL_TEXTURE_3D, GL_TEXTURE_BINDING_3D},
+    {GL_TEXTURE_1D_ARRAY, GL_TEXTURE_BINDING_1D_ARRAY},
+    {GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BINDING_2D_ARRAY},
+    {GL_TEXTURE_RECTANGLE, GL_TEXTURE_BINDING_RECTANGLE},
+    {GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BINDING_CUBE_MAP},
+    {GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_BINDING_CUBE_MAP_ARRAY},
+    {GL_TEXTURE_BUFFER, GL_TEXTURE_BINDING_BUFFER},
+    {GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_BINDING_2D_MULTISAMPLE},
+    {GL_TEXTURE_2D_MULTISAMPLE_ARRAY, GL_TEXTURE_BINDING_2D_MULTISAMPLE_ARRAY},
+}};
+
+std::string targetName(GLenum target) {
+  switch (target) {
+    case GL_TEXTURE_1D:
+      return "GL_TEXTURE_1D";
+    case GL_TEXTURE_3D:
+      return "GL_TEXTURE_3D";
+    case GL_TEXTURE_1D_ARRAY:
+      return "GL_TEXTURE_1D_ARRAY";
+    case GL_TEXTURE_2D_ARRAY:
+      return "GL_TEXTURE_2D_ARRAY";
+    case GL_TEXTURE_RECTANGLE:
+      return "GL_TEXTURE_RECTANGLE";
+    case GL_TEXTURE_CUBE_MAP:
+      return "GL_TEXTURE_CUBE_MAP";
+    case GL_TEXTURE_CUBE_MAP_ARRAY:
+      return "GL_TEXTURE_CUBE_MAP_ARRAY";
+    case GL_TEXTURE_BUFFER:
+      return "GL_TEXTURE_BUFFER";
+    case GL_TEXTURE_2D_MULTISAMPLE:
+      return "GL_TEXTURE_2D_MULTISAMPLE";
+    case GL_TEXTURE_2D_MULTISAMPLE_ARRAY:
+      return "GL_TEXTURE_2D_MULTISAMPLE_ARRAY";
+    default:
+      return "0x" + hex(GLint(target));
+  }
+}
+
 }  // namespace
+
+GLenum GlDevice::textureTarget(GLuint name) const {
+  if (!compatibility()) {
+    GLint target = 0;
+    gl_.GetTextureParameteriv(name, GL_TEXTURE_TARGET, &target);
+    return GLenum(target);
+  }
+  // Mesa answers GL_TEXTURE_TARGET on core contexts only (GL_INVALID_ENUM on compatibility ones).
+  // glBindTextures binds a texture to the target it was created with, raising no error: bound on the active
+  // unit, the one binding that changes (or, if it was bound there already, the one that names it) is its
+  // target, and the host's binding goes back.
+  GLint unit = 0;
+  gl_.GetIntegerv(GL_ACTIVE_TEXTURE, &unit);
+  std::array<GLint, kTargetBindings.size()> before{};
+  for (size_t i = 0; i < kTargetBindings.size(); ++i) gl_.GetIntegerv(kTargetBindings[i].second, &before[i]);
+  gl_.BindTextures(GLuint(unit - GL_TEXTURE0), 1, &name);
+  GLenum target = 0;
+  for (size_t i = 0; i < kTargetBindings.size(); ++i) {
+    GLint now = 0;
+    gl_.GetIntegerv(kTargetBindings[i].second, &now);
+    if (now != before[i]) {
+      target = kTargetBindings[i].first;
+      gl_.BindTexture(target, GLuint(before[i]));
+    } else if (now == GLint(name)) {
+      target = kTargetBindings[i].first;
+    }
+  }
+  return target;
+}
 
 // The checks createTexture and importTexture share; `name` starts every message ("createTexture texture
 // 'a'").
@@ -53,10 +125,8 @@ void GlDevice::destroy(TextureHandle handle) {
 }
 
 std::string GlDevice::importProblem(GLuint name, const TextureDesc& desc) const {
-  GLint target = 0;
-  gl_.GetTextureParameteriv(name, GL_TEXTURE_TARGET, &target);
-  if (target != GL_TEXTURE_2D)
-    return "is not a GL_TEXTURE_2D texture (target " + std::to_string(target) + ")";
+  if (const GLenum target = textureTarget(name); target != GL_TEXTURE_2D)
+    return "is a " + targetName(target) + " texture, not GL_TEXTURE_2D";
   auto level = [&](GLint mip, GLenum parameter) {
     GLint value = 0;
     gl_.GetTextureLevelParameteriv(name, mip, parameter, &value);
@@ -127,7 +197,7 @@ Status GlDevice::writeTexture(TextureHandle handle, uint32_t mipLevel, std::span
   const uint32_t height = mipExtent(desc.height, mipLevel);
 
   const GlFormat format = glFormat(desc.format);
-  PixelStoreScope unpack(gl_, PixelStoreScope::Direction::Unpack);
+  PixelStoreScope unpack(gl_, compatibility(), PixelStoreScope::Direction::Unpack);
   if (formatInfo(desc.format).isCompressed)
     gl_.CompressedTextureSubImage2D(texture->name, GLint(mipLevel), 0, 0, GLsizei(width), GLsizei(height),
                                     format.internalFormat, GLsizei(data.size()), data.data());

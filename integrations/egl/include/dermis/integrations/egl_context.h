@@ -10,13 +10,19 @@
 
 namespace dermis::egl {
 
+// Core: only the 4.5 core API. Compatibility: the core API plus the fixed-function state of the
+// compatibility profile (what classic engines such as OpenSceneGraph run on), so tests can set that state
+// around Dermis.
+enum class GlProfile { Core, Compatibility };
+
 struct HeadlessContextDesc {
   int majorVersion = 4;
   int minorVersion = 5;
   bool debug = true;  // a debug context (more driver messages), and GL debug output on the device
+  GlProfile profile = GlProfile::Core;  // for 3.2 and later (earlier versions have no profiles)
 };
 
-// A GL core-profile context with no surface. Displays are tried in order: each EGL device
+// A GL context of desc.profile with no surface. Displays are tried in order: each EGL device
 // (EGL_EXT_platform_device; the usual path on NVIDIA), Mesa's surfaceless platform, then EGL_DEFAULT_DISPLAY.
 // The first that initialises, offers OpenGL and creates the context wins.
 class HeadlessContext {
