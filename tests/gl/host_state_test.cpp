@@ -2,7 +2,10 @@
 // whole Dermis frame runs (device and renderer creation, resource uploads, recordFrame + submit into the
 // host's own imported textures, a readback), and the full state snapshot must come back identical. The same
 // frame rendered on a clean context must match pixel for pixel, so no host state leaks into Dermis's
-// rendering either.
+// rendering either. Every test runs on a core and on a compatibility-profile context; on the latter the host
+// also sets the compatibility profile's own state (fixed-function lighting, fog, texturing, alpha test,
+// stipples, colour clamping, unit LOD bias, pixel transfer), which must neither change the image nor stay
+// changed.
 #include <glad/gl.h>
 #include <gtest/gtest.h>
 
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "checked_gl_device.h"
@@ -124,6 +128,82 @@ GLint limit(const GladGLContext& gl, GLenum name) {
   GLint value = 0;
   gl.GetIntegerv(name, &value);
   return value;
+}
+
+// The compatibility-only calls the test makes (the loader is generated for the core profile), with the
+// enums they take (values from the Khronos registry).
+struct CompatibilityCalls {
+  void(GLAD_API_PTR* AlphaFunc)(GLenum, GLfloat) = nullptr;
+  void(GLAD_API_PTR* PolygonStipple)(const GLubyte*) = nullptr;
+  void(GLAD_API_PTR* LineStipple)(GLint, GLushort) = nullptr;
+  void(GLAD_API_PTR* TexEnvf)(GLenum, GLenum, GLfloat) = nullptr;
+  void(GLAD_API_PTR* TexEnvi)(GLenum, GLenum, GLint) = nullptr;
+  void(GLAD_API_PTR* PixelTransferf)(GLenum, GLfloat) = nullptr;
+  void(GLAD_API_PTR* ShadeModel)(GLenum) = nullptr;
+  void(GLAD_API_PTR* Fogf)(GLenum, GLfloat) = nullptr;
+  void(GLAD_API_PTR* Fogfv)(GLenum, const GLfloat*) = nullptr;
+  void(GLAD_API_PTR* LightModelfv)(GLenum, const GLfloat*) = nullptr;
+  void(GLAD_API_PTR* Color4f)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;
+  void(GLAD_API_PTR* MatrixMode)(GLenum) = nullptr;
+
+  bool load() {
+    auto get = [](auto& function, const char* name) {
+      function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(
+          egl::HeadlessContext::getProcAddress(name));
+      return function != nullptr;
+    };
+    return get(AlphaFunc, "glAlphaFunc") && get(PolygonStipple, "glPolygonStipple") &&
+           get(LineStipple, "glLineStipple") && get(TexEnvf, "glTexEnvf") && get(TexEnvi, "glTexEnvi") &&
+           get(PixelTransferf, "glPixelTransferf") && get(ShadeModel, "glShadeModel") &&
+           get(Fogf, "glFogf") && get(Fogfv, "glFogfv") && get(LightModelfv, "glLightModelfv") &&
+           get(Color4f, "glColor4f") && get(MatrixMode, "glMatrixMode");
+  }
+};
+
+// State the compatibility profile adds, away from its default: what still applies to GLSL programs (alpha
+// test, stipples, point smoothing, colour clamping, the units' LOD bias, pixel transfer) and what shaders
+// replace (lighting, colour material, fog, colour sum, texturing enables and environments, shade model).
+void setCompatibilityHostState(const GladGLContext& gl, const CompatibilityCalls& compat) {
+  gl.Enable(0x0BC0);                   // GL_ALPHA_TEST
+  compat.AlphaFunc(GL_LESS, 0.25f);    // passes only nearly transparent fragments
+  std::array<GLubyte, 128> stipple{};  // 32x32 bits: a checkerboard
+  for (size_t row = 0; row < 32; ++row)
+    for (size_t byte = 0; byte < 4; ++byte) stipple[row * 4 + byte] = row % 2 ? 0xAA : 0x55;
+  compat.PolygonStipple(stipple.data());
+  gl.Enable(0x0B42);  // GL_POLYGON_STIPPLE
+  compat.LineStipple(3, 0xF0F0);
+  gl.Enable(0x0B24);  // GL_LINE_STIPPLE
+  gl.Enable(0x0B10);  // GL_POINT_SMOOTH
+  gl.Enable(GL_POLYGON_SMOOTH);
+  gl.ClampColor(0x891B, GL_TRUE);   // GL_CLAMP_FRAGMENT_COLOR: would clamp the HDR light
+  gl.ClampColor(0x891A, GL_FALSE);  // GL_CLAMP_VERTEX_COLOR
+  // GL_MAP_COLOR with the default one-entry maps turns every uploaded and read-back colour to 0.
+  compat.PixelTransferf(0x0D10, 1.0f);
+  compat.PixelTransferf(0x0D14, 0.5f);   // GL_RED_SCALE
+  compat.PixelTransferf(0x0D19, 0.25f);  // GL_GREEN_BIAS
+  compat.PixelTransferf(0x0D1E, 0.5f);   // GL_DEPTH_SCALE
+  for (GLenum capability : {0x0B50u /* GL_LIGHTING */, 0x4000u /* GL_LIGHT0 */, 0x0B60u /* GL_FOG */,
+                            0x0B57u /* GL_COLOR_MATERIAL */, 0x0BA1u /* GL_NORMALIZE */,
+                            0x8458u /* GL_COLOR_SUM */, 0x8643u /* GL_VERTEX_PROGRAM_TWO_SIDE */})
+    gl.Enable(capability);
+  compat.Fogf(0x0B65, GLfloat(0x2601));  // GL_FOG_MODE GL_LINEAR
+  compat.Fogf(0x0B62, 5.0f);             // GL_FOG_DENSITY
+  const GLfloat red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+  compat.Fogfv(0x0B66, red);         // GL_FOG_COLOR
+  compat.LightModelfv(0x0B53, red);  // GL_LIGHT_MODEL_AMBIENT
+  compat.ShadeModel(0x1D00);         // GL_FLAT
+  compat.Color4f(0.2f, 0.3f, 0.4f, 0.5f);
+  compat.MatrixMode(0x1702);  // GL_TEXTURE
+  GLint active = 0;
+  gl.GetIntegerv(GL_ACTIVE_TEXTURE, &active);
+  for (GLint unit = 0; unit < limit(gl, GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS); ++unit) {
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    compat.TexEnvf(0x8500, GL_TEXTURE_LOD_BIAS, 2.5f);  // GL_TEXTURE_FILTER_CONTROL
+    if (unit >= limit(gl, 0x84E2 /* GL_MAX_TEXTURE_UNITS */)) continue;
+    gl.Enable(GL_TEXTURE_2D);
+    compat.TexEnvi(0x2300, 0x2200, 0x1E01);  // GL_TEXTURE_ENV_MODE GL_REPLACE
+  }
+  gl.ActiveTexture(GLenum(active));
 }
 
 // Every piece of state the snapshot reads, away from its default.
@@ -241,6 +321,7 @@ void setHostState(const GladGLContext& gl, const HostObjects& o) {
     if (i % 2 == 0) gl.Enablei(GL_SCISSOR_TEST, GLuint(i));
   }
   gl.ClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+  gl.ClampColor(GL_CLAMP_READ_COLOR, GL_TRUE);
 
   const std::array<std::pair<GLenum, GLint>, 24> store = {{
       {GL_PACK_SWAP_BYTES, 1},
@@ -341,20 +422,32 @@ void renderFrame(rhi::Device& device, const FrameTarget& target, TexturePixels& 
   ASSERT_OK(device.waitIdle());
 }
 
-class HostState : public ::testing::Test {
+class HostState : public ::testing::TestWithParam<egl::GlProfile> {
  protected:
   void SetUp() override {
-    auto context = egl::HeadlessContext::create();
+    egl::HeadlessContextDesc desc;
+    desc.profile = GetParam();
+    auto context = egl::HeadlessContext::create(desc);
     ASSERT_OK(context);
     context_ = std::move(context).value();
     gl_ = std::make_unique<GladGLContext>();
     ASSERT_TRUE(gladLoadGLContextUserPtr(gl_.get(), &loadFunction, nullptr));
+    GLint profile = 0;
+    gl_->GetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+    ASSERT_EQ(profile, compatibility() ? GL_CONTEXT_COMPATIBILITY_PROFILE_BIT : GL_CONTEXT_CORE_PROFILE_BIT)
+        << context_->description();
+    if (compatibility()) {
+      ASSERT_TRUE(compat_.load());
+    }
     auto reader = gl::GlStateReader::create(&egl::HeadlessContext::getProcAddress);
     ASSERT_OK(reader);
     reader_ = std::make_unique<gl::GlStateReader>(std::move(reader).value());
   }
 
+  bool compatibility() const { return GetParam() == egl::GlProfile::Compatibility; }
+
   std::unique_ptr<egl::HeadlessContext> context_;
+  CompatibilityCalls compat_;
   std::unique_ptr<GladGLContext> gl_;
   std::unique_ptr<gl::GlStateReader> reader_;
 };
@@ -365,7 +458,7 @@ std::string joined(const std::vector<std::string>& lines) {
   return text;
 }
 
-TEST_F(HostState, WholeFrameLeavesEveryHostStateAsItWas) {
+TEST_P(HostState, WholeFrameLeavesEveryHostStateAsItWas) {
   // The reference: the same frame on a fresh context with Dermis's own targets.
   TexturePixels clean;
   {
@@ -389,7 +482,10 @@ TEST_F(HostState, WholeFrameLeavesEveryHostStateAsItWas) {
   ASSERT_OK(context_->makeCurrent());
 
   const HostObjects host = createHostObjects(*gl_);
+  // The compatibility state first: glPolygonStipple reads through the pixel unpack state setHostState sets.
+  if (compatibility()) setCompatibilityHostState(*gl_, compat_);
   setHostState(*gl_, host);
+  if (compatibility()) gl_->PolygonMode(GL_BACK, GL_POINT);  // faces apart: only compatibility allows it
   ASSERT_EQ(gl_->GetError(), GLenum(GL_NO_ERROR)) << "the test's own state setup is invalid";
   const gl::GlStateSnapshot before = reader_->read();
   ASSERT_GT(before.size(), 500u);
@@ -437,7 +533,7 @@ TEST_F(HostState, WholeFrameLeavesEveryHostStateAsItWas) {
 
 // What keeping the host's state costs: submit of an empty list is the save and restore alone, next to a
 // whole frame's submit. Informational; printed for docs/integration.md.
-TEST_F(HostState, SaveRestoreCost) {
+TEST_P(HostState, SaveRestoreCost) {
   rhi::gl::GlDeviceDesc desc;
   desc.getProcAddress = &egl::HeadlessContext::getProcAddress;
   auto device = rhi::gl::createDevice(desc);
@@ -495,7 +591,7 @@ TEST_F(HostState, SaveRestoreCost) {
 
 // importTexture checks what the host's texture is against the description, and never deletes it;
 // resetStateCache notices a texture the host respecified behind Dermis's back.
-TEST_F(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
+TEST_P(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
   rhi::gl::GlDeviceDesc desc;
   desc.getProcAddress = &egl::HeadlessContext::getProcAddress;
   auto created = rhi::gl::createDevice(desc);
@@ -518,6 +614,9 @@ TEST_F(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
                         "internal format 0x8058"));
   EXPECT_TRUE(failsWith(rhi::gl::importTexture(dev, cube, target), rhi::MessageId::GlImportMismatch,
                         "GL_TEXTURE_2D"));
+  EXPECT_TRUE(failsWith(rhi::gl::importTexture(dev, cube, target), rhi::MessageId::GlImportMismatch,
+                        "is a GL_TEXTURE_CUBE_MAP texture"));
+  EXPECT_EQ(gl_->GetError(), GLenum(GL_NO_ERROR)) << "the target check left a GL error pending";
   rhi::TextureDesc larger = target;
   larger.width = 16;
   gl_->GenTextures(1, &mutableTexture);
@@ -528,6 +627,9 @@ TEST_F(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
 
   auto imported = rhi::gl::importTexture(dev, mutableTexture, target);
   ASSERT_OK(imported);
+  GLint bound = 0;
+  gl_->GetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  EXPECT_EQ(GLuint(bound), mutableTexture) << "the target check changed the host's binding";
   EXPECT_EQ(rhi::gl::nativeTexture(dev, imported.value()), mutableTexture);
   ASSERT_OK(rhi::gl::resetStateCache(dev));
   // Respecified behind Dermis's back: the reset names it; after destroying the handle all is well again.
@@ -540,8 +642,64 @@ TEST_F(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
   EXPECT_TRUE(gl_->IsTexture(mutableTexture)) << "destroy() deleted the host's texture";
   EXPECT_EQ(rhi::gl::debugErrorCount(dev), 0u);
 
+  EXPECT_EQ(gl_->GetError(), GLenum(GL_NO_ERROR));
   for (GLuint t : {rgba8, cube, mutableTexture}) gl_->DeleteTextures(1, &t);
 }
+
+// A GL error the host raised and left pending is the host's: Dermis's calls that read the error flags
+// (resource creation, submit) still succeed, clear it, and log it as the host's, not as an error of theirs.
+TEST_P(HostState, AnErrorTheHostLeftPendingIsReportedAsTheHosts) {
+  std::vector<rhi::LogMessage> logged;
+  std::vector<std::string> texts;
+  rhi::gl::GlDeviceDesc desc;
+  desc.getProcAddress = &egl::HeadlessContext::getProcAddress;
+  desc.log = [&](const rhi::LogMessage& m) {
+    logged.push_back(m);
+    texts.emplace_back(m.text);
+  };
+  auto created = rhi::gl::createDevice(desc);
+  ASSERT_OK(created);
+  rhi::Device& dev = *created.value();
+  auto raiseHostError = [&] {
+    GLint ignored = 0;
+    gl_->GetIntegerv(GL_NONE, &ignored);  // GL_INVALID_ENUM, left pending
+  };
+  auto hostWarnings = [&](const char* call) {
+    size_t count = 0;
+    for (size_t i = 0; i < logged.size(); ++i)
+      count += logged[i].id == uint32_t(rhi::MessageId::GlHostErrorPending) &&
+               logged[i].level == rhi::LogLevel::Warning &&
+               texts[i].find("GL_INVALID_ENUM was pending when") != std::string::npos &&
+               texts[i].find(call) != std::string::npos;
+    return count;
+  };
+  const uint32_t errorsBefore = rhi::gl::debugErrorCount(dev);
+
+  raiseHostError();
+  auto texture =
+      rhi::own(dev, dev.createTexture({4, 4, 1, rhi::Format::RGBA8, rhi::TextureUsage::Sampled, "t"}));
+  ASSERT_OK(texture);
+  EXPECT_EQ(hostWarnings("createTexture"), 1u);
+  raiseHostError();
+  auto buffer = rhi::own(dev, dev.createBuffer({256, rhi::BufferUsage::Storage, "b"}, {}));
+  ASSERT_OK(buffer);
+  EXPECT_EQ(hostWarnings("createBuffer"), 1u);
+  raiseHostError();
+  auto list = dev.createCommandList();
+  ASSERT_OK(list);
+  ASSERT_OK(dev.submit(*list.value()));
+  EXPECT_EQ(hostWarnings("submit"), 1u);
+  EXPECT_EQ(gl_->GetError(), GLenum(GL_NO_ERROR));
+
+  // Dermis's own calls raised nothing: every error message the device heard came from the three host calls.
+  EXPECT_EQ(rhi::gl::debugErrorCount(dev) - errorsBefore, 3u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, HostState,
+                         ::testing::Values(egl::GlProfile::Core, egl::GlProfile::Compatibility),
+                         [](const ::testing::TestParamInfo<egl::GlProfile>& param) {
+                           return param.param == egl::GlProfile::Core ? "Core" : "Compatibility";
+                         });
 
 }  // namespace
 }  // namespace dermis

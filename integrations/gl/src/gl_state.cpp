@@ -312,10 +312,78 @@ void readBindings(const GladGLContext& gl, Collector& c) {
   gl.ActiveTexture(GLenum(active));
 }
 
+// The compatibility profile's state, for contexts that have it. The loader is generated for the core
+// profile, so the enums (values from the Khronos registry) and the two texture-environment queries are
+// declared here.
+struct CompatibilityQueries {
+  void(GLAD_API_PTR* GetTexEnvfv)(GLenum target, GLenum name, GLfloat* values) = nullptr;
+  void(GLAD_API_PTR* GetTexEnviv)(GLenum target, GLenum name, GLint* values) = nullptr;
+};
+
+#define DERMIS_COMPAT(name, value) std::pair<GLenum, const char*>(value, #name)
+
+void readCompatibilityGlobals(Collector& c) {
+  for (auto e : {DERMIS_COMPAT(GL_ALPHA_TEST, 0x0BC0), DERMIS_COMPAT(GL_POLYGON_STIPPLE, 0x0B42),
+                 DERMIS_COMPAT(GL_LINE_STIPPLE, 0x0B24), DERMIS_COMPAT(GL_POINT_SMOOTH, 0x0B10),
+                 DERMIS_COMPAT(GL_POINT_SPRITE, 0x8861), DERMIS_COMPAT(GL_LIGHTING, 0x0B50),
+                 DERMIS_COMPAT(GL_LIGHT0, 0x4000), DERMIS_COMPAT(GL_FOG, 0x0B60),
+                 DERMIS_COMPAT(GL_COLOR_MATERIAL, 0x0B57), DERMIS_COMPAT(GL_NORMALIZE, 0x0BA1),
+                 DERMIS_COMPAT(GL_COLOR_SUM, 0x8458), DERMIS_COMPAT(GL_VERTEX_PROGRAM_TWO_SIDE, 0x8643)})
+    c.enabled(e);
+  for (auto e :
+       {DERMIS_COMPAT(GL_ALPHA_TEST_FUNC, 0x0BC1), DERMIS_COMPAT(GL_CLAMP_VERTEX_COLOR, 0x891A),
+        DERMIS_COMPAT(GL_CLAMP_FRAGMENT_COLOR, 0x891B), DERMIS_COMPAT(GL_SHADE_MODEL, 0x0B54),
+        DERMIS_COMPAT(GL_FOG_MODE, 0x0B65), DERMIS_COMPAT(GL_MATRIX_MODE, 0x0BA0),
+        DERMIS_COMPAT(GL_LINE_STIPPLE_PATTERN, 0x0B25), DERMIS_COMPAT(GL_LINE_STIPPLE_REPEAT, 0x0B26)})
+    c.integers(e);
+  for (auto e : {DERMIS_COMPAT(GL_ALPHA_TEST_REF, 0x0BC2), DERMIS_COMPAT(GL_FOG_DENSITY, 0x0B62),
+                 DERMIS_COMPAT(GL_MAP_COLOR, 0x0D10), DERMIS_COMPAT(GL_RED_SCALE, 0x0D14),
+                 DERMIS_COMPAT(GL_RED_BIAS, 0x0D15), DERMIS_COMPAT(GL_GREEN_SCALE, 0x0D18),
+                 DERMIS_COMPAT(GL_GREEN_BIAS, 0x0D19), DERMIS_COMPAT(GL_BLUE_SCALE, 0x0D1A),
+                 DERMIS_COMPAT(GL_BLUE_BIAS, 0x0D1B), DERMIS_COMPAT(GL_ALPHA_SCALE, 0x0D1C),
+                 DERMIS_COMPAT(GL_ALPHA_BIAS, 0x0D1D), DERMIS_COMPAT(GL_DEPTH_SCALE, 0x0D1E),
+                 DERMIS_COMPAT(GL_DEPTH_BIAS, 0x0D1F)})
+    c.floats(e);
+  for (auto e : {DERMIS_COMPAT(GL_FOG_COLOR, 0x0B66), DERMIS_COMPAT(GL_LIGHT_MODEL_AMBIENT, 0x0B53),
+                 DERMIS_COMPAT(GL_CURRENT_COLOR, 0x0B00)})
+    c.floats(e, 4);
+}
+
+// Per texture unit: the LOD bias (every unit), and the fixed-function enables and environment mode (the
+// units fixed-function texturing has, GL_MAX_TEXTURE_UNITS).
+void readCompatibilityUnits(const GladGLContext& gl, const CompatibilityQueries& q, Collector& c) {
+  GLint active = 0;
+  gl.GetIntegerv(GL_ACTIVE_TEXTURE, &active);
+  const GLint units = c.limit(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
+  const GLint fixedUnits = c.limit(0x84E2 /* GL_MAX_TEXTURE_UNITS */);
+  for (GLint unit = 0; unit < units; ++unit) {
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    const std::string prefix = concat({"unit ", std::to_string(unit), " "});
+    GLfloat bias = 0.0f;
+    q.GetTexEnvfv(0x8500 /* GL_TEXTURE_FILTER_CONTROL */, GL_TEXTURE_LOD_BIAS, &bias);
+    c.add(concat({prefix, "GL_TEXTURE_FILTER_CONTROL GL_TEXTURE_LOD_BIAS"}), &bias, 1);
+    if (unit >= fixedUnits) continue;
+    for (auto e : {DERMIS_NAMED(GL_TEXTURE_1D), DERMIS_NAMED(GL_TEXTURE_2D), DERMIS_NAMED(GL_TEXTURE_3D),
+                   DERMIS_NAMED(GL_TEXTURE_CUBE_MAP), DERMIS_NAMED(GL_TEXTURE_RECTANGLE)})
+      c.enabled({e.first, concat({prefix, e.second}).c_str()});
+    GLint mode = 0;
+    q.GetTexEnviv(0x2300 /* GL_TEXTURE_ENV */, 0x2200 /* GL_TEXTURE_ENV_MODE */, &mode);
+    c.add(concat({prefix, "GL_TEXTURE_ENV_MODE"}), &mode, 1);
+  }
+  gl.ActiveTexture(GLenum(active));
+}
+
+bool isCompatibilityProfile(const GladGLContext& gl) {
+  GLint mask = 0;
+  gl.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  return (mask & GL_CONTEXT_COMPATIBILITY_PROFILE_BIT) != 0;
+}
+
 }  // namespace
 
 struct GlStateReader::Impl {
   GladGLContext gl{};
+  CompatibilityQueries compatibility;  // null functions on a core context
 };
 
 GlStateReader::GlStateReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -333,6 +401,14 @@ Result<GlStateReader> GlStateReader::create(rhi::gl::GetProcAddressFn getProcAdd
       !impl->gl.GetInteger64v)
     return makeError(ErrorCode::Unsupported, MessageId::GlHostLoader,
                      "GlStateReader::create: could not load OpenGL 4.5 queries (is a context current?)");
+  if (isCompatibilityProfile(impl->gl)) {
+    CompatibilityQueries& q = impl->compatibility;
+    q.GetTexEnvfv = reinterpret_cast<decltype(q.GetTexEnvfv)>(getProcAddress("glGetTexEnvfv"));
+    q.GetTexEnviv = reinterpret_cast<decltype(q.GetTexEnviv)>(getProcAddress("glGetTexEnviv"));
+    if (!q.GetTexEnvfv || !q.GetTexEnviv)
+      return makeError(ErrorCode::Unsupported, MessageId::GlHostLoader,
+                       "GlStateReader::create: a compatibility-profile context without glGetTexEnv*");
+  }
   return GlStateReader(std::move(impl));
 }
 
@@ -345,6 +421,11 @@ GlStateSnapshot GlStateReader::read() const {
   readFixedFunction(c, drawBuffers, viewports);
   readPixelStore(c);
   readBindings(gl, c);
+  c.integers(DERMIS_NAMED(GL_CLAMP_READ_COLOR));
+  if (impl_->compatibility.GetTexEnvfv) {
+    readCompatibilityGlobals(c);
+    readCompatibilityUnits(gl, impl_->compatibility, c);
+  }
   return c.take();
 }
 

@@ -10,6 +10,7 @@ namespace dermis::rhi::gl {
 Result<BufferHandle> GlDevice::createBuffer(const BufferDesc& desc, std::span<const std::byte> initialData) {
   DERMIS_TRY(checkLost());
   DERMIS_TRY(common::checkBufferDesc(desc, initialData));
+  takeHostErrors("createBuffer");
   const std::string name = describe("buffer", desc.debugName);
 
   GlBuffer buffer{0, desc, {}};

@@ -4,6 +4,7 @@
 
 #include "compatibility.h"
 #include "gl_device_impl.h"
+#include "gl_util.h"
 #include "loader.h"
 
 namespace dermis::rhi::gl {
@@ -126,6 +127,19 @@ Status GlDevice::checkReset() {
                      "): device lost; recreate the context and the device";
   log(LogLevel::Error, MessageId::DeviceLost, text);
   return makeError(ErrorCode::DeviceLost, MessageId::DeviceLost, std::move(text));
+}
+
+void GlDevice::takeHostErrors(const char* call) const {
+  // One flag per error kind: a few reads drain them all; the bound guards against a context that keeps
+  // reporting GL_CONTEXT_LOST (checkReset deals with that).
+  for (int i = 0; i < 8; ++i) {
+    const GLenum error = gl_.GetError();
+    if (error == GL_NO_ERROR) return;
+    log(LogLevel::Warning, MessageId::GlHostErrorPending,
+        std::string(glErrorName(error)) + " was pending when " + call +
+            " was called: the host's own GL calls raised it before, not Dermis; cleared so that Dermis's "
+            "checks read only its own errors");
+  }
 }
 
 void GlDevice::reportStale(const char* kind, bool wasIssued) const {

@@ -140,6 +140,10 @@ class GlDevice final : public Device {
   std::string importProblem(GLuint name, const TextureDesc& desc) const;
   // The target `name` was created with (GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, ...).
   GLenum textureTarget(GLuint name) const;
+  // GL error flags still set when a Dermis call starts were raised by the host's own calls before it: they
+  // are cleared, so that the call's allocation checks read only Dermis's errors, and each is logged as the
+  // host's (GlHostErrorPending, a warning naming `call`), never returned or counted as Dermis's.
+  void takeHostErrors(const char* call) const;
   // Marks the device lost if the context reports a reset (the caller has just run GL work).
   Status checkReset();
   // Logs HandleStale for a destroy() of a handle that is not live.

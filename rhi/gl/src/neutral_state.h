@@ -1,6 +1,6 @@
 // State that no pipeline or command sets but that would still change what Dermis draws or reads back: saved
 // when submit starts, set to the value Dermis's shaders assume, and put back when it ends. On every context:
-// line and polygon smoothing and read colour clamping. On compatibility contexts also what still applies to
+// polygon smoothing and read colour clamping. On compatibility contexts also what still applies to
 // GLSL programs there (compatibility.h says why these and not the rest): the alpha test, polygon and line
 // stipple, point smoothing and sprites, fragment and vertex colour clamping, and the LOD bias of the texture
 // units the list samples through.
@@ -31,8 +31,7 @@ class NeutralStateScope {
     GLenum name;
     GLboolean neutral;
   };
-  static constexpr std::array<Capability, 2> kCoreCapabilities = {{
-      {GL_LINE_SMOOTH, GL_FALSE},
+  static constexpr std::array<Capability, 1> kCoreCapabilities = {{
       {GL_POLYGON_SMOOTH, GL_FALSE},
   }};
   // Point sprites are always on in the core profile, so on means as on core.

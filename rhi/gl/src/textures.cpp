@@ -102,6 +102,7 @@ Status GlDevice::checkTextureDesc(const TextureDesc& desc, const std::string& na
 Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
   DERMIS_TRY(checkLost());
   DERMIS_TRY(checkTextureDesc(desc, "createTexture " + describe("texture", desc.debugName)));
+  takeHostErrors("createTexture");
   const GlFormat format = glFormat(desc.format);
   GlTexture texture{0, desc, {}, false};
   gl_.CreateTextures(GL_TEXTURE_2D, 1, &texture.name);
