@@ -60,4 +60,10 @@ if(TARGET dermis-foreign-gl)
   add_test(NAME foreign_gl.smoke
     COMMAND dermis-foreign-gl --size 256 --out "${CMAKE_CURRENT_BINARY_DIR}/output/dermis-foreign-gl.png")
   set_tests_properties(foreign_gl.smoke PROPERTIES LABELS gl TIMEOUT 300)
+  # The same on a compatibility-profile context whose host leaves alpha test, polygon stipple and colour
+  # clamping set.
+  add_test(NAME foreign_gl.smoke_compatibility
+    COMMAND dermis-foreign-gl --size 256 --compatibility
+            --out "${CMAKE_CURRENT_BINARY_DIR}/output/dermis-foreign-gl-compatibility.png")
+  set_tests_properties(foreign_gl.smoke_compatibility PROPERTIES LABELS gl TIMEOUT 300)
 endif()

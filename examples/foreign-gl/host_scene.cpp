@@ -35,7 +35,7 @@ void main() { fragment = vec4(color.rgb * mix(1.0, 0.6, uv.y * color.a), 1.0); }
 
 }  // namespace
 
-std::string HostContext::create() {
+std::string HostContext::create(bool compatibility) {
   auto getPlatformDisplay =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   EGLDisplay display = getPlatformDisplay
@@ -53,15 +53,18 @@ std::string HostContext::create() {
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (!eglChooseConfig(display, configAttributes, &config, 1, &count) || count == 0) return "no EGL config";
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                      4,
-                                      EGL_CONTEXT_MINOR_VERSION,
-                                      5,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                      EGL_NONE};
+  const EGLint contextAttributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,
+      4,
+      EGL_CONTEXT_MINOR_VERSION,
+      5,
+      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      compatibility ? EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT : EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+      EGL_NONE};
   context_ = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
-  if (!context_) return "eglCreateContext (OpenGL 4.5 core) failed";
+  if (!context_)
+    return std::string("eglCreateContext (OpenGL 4.5 ") + (compatibility ? "compatibility" : "core") +
+           ") failed";
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
     return "eglMakeCurrent without a surface failed (EGL_KHR_surfaceless_context)";
   return {};
@@ -185,6 +188,26 @@ void HostScene::drawBefore(const glm::mat4& viewProjection, const glm::vec3& lo,
   gl_.UniformMatrix4fv(transformLocation_, 1, GL_FALSE, &pillar[0][0]);
   gl_.Uniform4f(colorLocation_, 0.1f, 0.6f, 0.2f, 0.0f);
   gl_.DrawArrays(GL_TRIANGLES, 0, 6);
+}
+
+void HostScene::setCompatibilityState() {
+  // Compatibility-only functions and enums: the loader is generated for the core profile.
+  using AlphaFunc = void(GLAD_API_PTR*)(GLenum, GLfloat);
+  using PolygonStipple = void(GLAD_API_PTR*)(const GLubyte*);
+  const auto alphaFunc = reinterpret_cast<AlphaFunc>(HostContext::getProcAddress("glAlphaFunc"));
+  const auto polygonStipple =
+      reinterpret_cast<PolygonStipple>(HostContext::getProcAddress("glPolygonStipple"));
+  alphaFunc(GL_GREATER, 0.5f);
+  gl_.Enable(0x0BC0);  // GL_ALPHA_TEST
+  std::vector<GLubyte> checkerboard(128);
+  for (size_t i = 0; i < checkerboard.size(); ++i) checkerboard[i] = (i / 4) % 2 ? 0xAA : 0x55;
+  polygonStipple(checkerboard.data());
+  gl_.Enable(0x0B42);  // GL_POLYGON_STIPPLE
+  gl_.ClampColor(0x891B /* GL_CLAMP_FRAGMENT_COLOR */, GL_TRUE);
+}
+
+void HostScene::clearStipple() {
+  gl_.Disable(0x0B42);  // GL_POLYGON_STIPPLE
 }
 
 void HostScene::drawAfter() {

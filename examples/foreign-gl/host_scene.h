@@ -17,8 +17,9 @@ namespace foreign {
 // the calling thread. The host's getProcAddress is plain eglGetProcAddress.
 class HostContext {
  public:
-  // Empty string on success, else what failed.
-  std::string create();
+  // A 4.5 core-profile context, or a compatibility-profile one (as classic engines use). Empty string on
+  // success, else what failed.
+  std::string create(bool compatibility);
   ~HostContext();
   static void* getProcAddress(const char* name);
 
@@ -40,6 +41,12 @@ class HostScene {
   void drawBefore(const glm::mat4& viewProjection, const glm::vec3& lo, const glm::vec3& hi);
   // Where the pillar's middle lands in the frame, in pixels (row 0 at the bottom).
   glm::ivec2 pillarPixel(const glm::mat4& viewProjection, const glm::vec3& lo, const glm::vec3& hi) const;
+  // Compatibility contexts only: leaves the alpha test (passing the host's opaque fragments), a checkerboard
+  // polygon stipple and fragment colour clamping set, as a classic engine may. Dermis must neither obey nor
+  // change them: the marker drawn after it is alpha-tested and colour-clamped with the host's settings.
+  void setCompatibilityState();
+  // Turns the stipple off again before drawAfter, so the marker is whole where it is checked.
+  void clearStipple();
   // Draws the marker with whatever is still bound from drawBefore (program, vertex array, framebuffer,
   // viewport, depth state): only correct if Dermis restored the host's state.
   void drawAfter();

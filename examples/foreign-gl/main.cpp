@@ -1,6 +1,9 @@
 // dermis-foreign-gl: a host that owns its GL context composites Dermis's skin into its own scene.
 //
-//   dermis-foreign-gl [--out FILE.png] [--size N]
+//   dermis-foreign-gl [--out FILE.png] [--size N] [--compatibility]
+//
+// --compatibility: the host's context is a compatibility-profile one, and the host leaves fixed-function
+// state set that a GLSL program still obeys there (alpha test, polygon stipple, fragment colour clamping).
 //
 // The host creates its EGL context and loads its own GL function table, draws a sky, a floor and a pillar
 // into its own framebuffer (sRGB colour + depth textures), then hands Dermis its context's getProcAddress and
@@ -31,6 +34,7 @@ using namespace dermis;
 struct Options {
   std::string out = "dermis-foreign-gl.png";
   uint32_t size = 384;
+  bool compatibility = false;
 };
 
 struct Rgb {
@@ -43,7 +47,8 @@ Status fail(std::string message) {
 
 Status run(const Options& options) {
   foreign::HostContext context;
-  if (std::string error = context.create(); !error.empty()) return fail("host context: " + error);
+  if (std::string error = context.create(options.compatibility); !error.empty())
+    return fail("host context: " + error);
   foreign::HostScene scene;
   if (std::string error = scene.create(options.size); !error.empty()) return fail("host scene: " + error);
 
@@ -71,6 +76,7 @@ Status run(const Options& options) {
       glm::perspectiveRH_NO(fovY, 1.0f, distance * 0.05f, distance * 3.0f) * camera.view;
 
   scene.drawBefore(hostViewProjection, lo, hi);
+  if (options.compatibility) scene.setCompatibilityState();
 
   {
     rhi::gl::GlDeviceDesc desc;
@@ -92,6 +98,7 @@ Status run(const Options& options) {
       return fail("the driver reported " + std::to_string(errors) + " GL errors");
   }
 
+  if (options.compatibility) scene.clearStipple();
   scene.drawAfter();
   const std::vector<uint8_t> pixels = scene.readColor();
   const uint32_t n = options.size;
@@ -144,6 +151,8 @@ int main(int argc, char** argv) {
     const bool hasValue = i + 1 < argc;
     if (!std::strcmp(argv[i], "--out") && hasValue) {
       options.out = argv[++i];
+    } else if (!std::strcmp(argv[i], "--compatibility")) {
+      options.compatibility = true;
     } else if (!std::strcmp(argv[i], "--size") && hasValue) {
       options.size = uint32_t(std::strtoul(argv[++i], nullptr, 10));
       if (options.size < 64 || options.size > 4096) {
@@ -151,7 +160,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else {
-      std::fputs("usage: dermis-foreign-gl [--out FILE.png] [--size N]\n", stderr);
+      std::fputs("usage: dermis-foreign-gl [--out FILE.png] [--size N] [--compatibility]\n", stderr);
       return 2;
     }
   }
