@@ -647,7 +647,7 @@ TEST_P(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
 }
 
 // A GL error the host raised and left pending is the host's: Dermis's calls that read the error flags
-// (resource creation, submit) still succeed, clear it, and log it as the host's, not as an error of theirs.
+// (resource creation, submit) still succeed, clear it, and log it as the host's (a warning), not as an error of theirs.
 TEST_P(HostState, AnErrorTheHostLeftPendingIsReportedAsTheHosts) {
   std::vector<rhi::LogMessage> logged;
   std::vector<std::string> texts;
@@ -667,7 +667,7 @@ TEST_P(HostState, AnErrorTheHostLeftPendingIsReportedAsTheHosts) {
   auto hostWarnings = [&](const char* call) {
     size_t count = 0;
     for (size_t i = 0; i < logged.size(); ++i)
-      count += logged[i].id == uint32_t(rhi::MessageId::GlHostErrorPending) &&
+      count += logged[i].id == uint32_t(rhi::MessageId::DeviceDebugMessage) &&
                logged[i].level == rhi::LogLevel::Warning &&
                texts[i].find("GL_INVALID_ENUM was pending when") != std::string::npos &&
                texts[i].find(call) != std::string::npos;

@@ -135,7 +135,7 @@ void GlDevice::takeHostErrors(const char* call) const {
   for (int i = 0; i < 8; ++i) {
     const GLenum error = gl_.GetError();
     if (error == GL_NO_ERROR) return;
-    log(LogLevel::Warning, MessageId::GlHostErrorPending,
+    log(LogLevel::Warning, MessageId::DeviceDebugMessage,
         std::string(glErrorName(error)) + " was pending when " + call +
             " was called: the host's own GL calls raised it before, not Dermis; cleared so that Dermis's "
             "checks read only its own errors");

@@ -142,7 +142,7 @@ class GlDevice final : public Device {
   GLenum textureTarget(GLuint name) const;
   // GL error flags still set when a Dermis call starts were raised by the host's own calls before it: they
   // are cleared, so that the call's allocation checks read only Dermis's errors, and each is logged as the
-  // host's (GlHostErrorPending, a warning naming `call`), never returned or counted as Dermis's.
+  // host's (DeviceDebugMessage, a warning naming `call`), never returned or counted as Dermis's.
   void takeHostErrors(const char* call) const;
   // Marks the device lost if the context reports a reset (the caller has just run GL work).
   Status checkReset();

@@ -27,7 +27,6 @@ namespace dermis::rhi {
   X(GlImportNotTexture, 1051, "rhi.gl.import_not_texture")                    \
   X(GlImportMismatch, 1052, "rhi.gl.import_mismatch")                         \
   X(GlImportChanged, 1053, "rhi.gl.import_changed")                           \
-  X(GlHostErrorPending, 1054, "rhi.gl.host_error_pending")                    \
   /* buffers: 1100-1199 */                                                    \
   X(BufferZeroSize, 1100, "rhi.buffer.zero_size")                             \
   X(BufferNoUsage, 1101, "rhi.buffer.no_usage")                               \
