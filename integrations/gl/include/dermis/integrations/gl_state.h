@@ -35,8 +35,11 @@ class GlStateReader {
   // vertex buffers, each texture unit's targets and sampler, image units, framebuffers and their draw/read
   // buffers, renderbuffer, transform feedback), every enable (per draw buffer and per viewport where
   // indexed), blend, depth, stencil (both faces), rasterisation, multisample, viewports, scissors, masks,
-  // clear values, pixel store, clip control, hints and the debug group depth. Raises no GL error on a core
-  // 4.5 context. Restores the active texture unit it changes while reading.
+  // clear values, pixel store, read colour clamping, clip control, hints and the debug group depth. On a
+  // compatibility-profile context also its own state: alpha test, stipples, point smoothing and sprites,
+  // lighting, fog, colour material and sum, colour clamping, shade model, matrix mode, current colour, pixel
+  // transfer, and each texture unit's LOD bias, fixed-function enables and environment mode. Raises no GL
+  // error on a core or compatibility 4.5 context. Restores the active texture unit it changes while reading.
   GlStateSnapshot read() const;
 
  private:

@@ -1,4 +1,4 @@
-// The OpenGL 4.5 core backend of the RHI. Includes no GL header: the backend loads its own function table
+// The OpenGL 4.5 backend of the RHI, on core- and compatibility-profile contexts. Includes no GL header: the backend loads its own function table
 // through the host's getProcAddress, so hosts keep whatever GL loader they use.
 //
 // Host contract: the device wraps the GL context that is current when createDevice() is called, and every
@@ -9,12 +9,19 @@
 // polygon mode, cull and front face, polygon offset, depth function and mask, viewport/depth range/scissor 0,
 // blend and colour mask of draw buffers 0-7, program, vertex array, draw framebuffer, the uniform and
 // storage buffer bindings (indexed and generic), texture/sampler units and image units the list uses, and
-// the active texture unit. Transfers (writeTexture, readbacks) save and restore the pixel pack/unpack
-// parameters and buffer bindings. Resource creation and destruction use direct state access only and
+// the active texture unit. State no command sets but that would change what Dermis draws is saved, set to
+// its default and restored as well: polygon smoothing and read colour clamping, and on compatibility
+// contexts the alpha test, polygon and line stipple, point smoothing and sprites, fragment and vertex colour
+// clamping and the LOD bias of the texture units the list uses (fixed-function lighting, fog, texturing and
+// the like are replaced by Dermis's shaders and left alone). Transfers (writeTexture, readbacks) save and
+// restore the pixel pack/unpack parameters and buffer bindings, and on compatibility contexts the pixel
+// transfer scales, biases and colour map. Resource creation and destruction use direct state access only and
 // bind nothing. The debug group stack is balanced. Exceptions, for the device's lifetime only: with
 // GlDeviceDesc::debugOutput, GL_DEBUG_OUTPUT and GL_DEBUG_OUTPUT_SYNCHRONOUS are enabled and the debug
-// callback is chained (restored by the destructor); GL error flags raised before a Dermis call may be
-// consumed by the allocation checks of resource creation. docs/integration.md measures what saving costs.
+// callback is chained (restored by the destructor). GL error flags the host left pending when createBuffer,
+// createTexture or submit starts are cleared (so that their allocation checks read only Dermis's errors) and
+// logged as the host's (DeviceDebugMessage warnings); no other call leaves or clears an error flag.
+// docs/integration.md measures what saving costs.
 //
 // The backend keeps no copy of context state between calls, so a host may change any state between Dermis
 // calls without telling it. What it does remember about host objects is what importTexture() checked; see
