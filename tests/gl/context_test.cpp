@@ -101,6 +101,9 @@ struct FakeGl {
   static inline PFNGLGETERRORPROC realGetError = nullptr;
   static inline GLenum resetStatus = GL_NO_ERROR;
   static inline bool outOfMemoryOnce = false;
+  static inline bool allocated = false;  // an allocation ran since the last glGetError
+  static inline PFNGLTEXTURESTORAGE2DPROC realTextureStorage2D = nullptr;
+  static inline PFNGLNAMEDBUFFERSTORAGEPROC realNamedBufferStorage = nullptr;
   static inline const char* missing = nullptr;
 
   static void GLAD_API_PTR getIntegerv33(GLenum name, GLint* value) {
@@ -109,12 +112,26 @@ struct FakeGl {
     if (name == GL_MINOR_VERSION) *value = 3;
   }
   static GLenum GLAD_API_PTR getGraphicsResetStatus() { return resetStatus; }
+  // GL_OUT_OF_MEMORY on the allocation check: the first glGetError after an allocation (the backend also
+  // reads the flags before one, for errors the host left pending).
   static GLenum GLAD_API_PTR getError() {
-    if (outOfMemoryOnce) {
+    const bool check = allocated;
+    allocated = false;
+    if (outOfMemoryOnce && check) {
       outOfMemoryOnce = false;
       return GL_OUT_OF_MEMORY;
     }
     return realGetError();
+  }
+  static void GLAD_API_PTR textureStorage2D(GLuint texture, GLsizei levels, GLenum format, GLsizei width,
+                                            GLsizei height) {
+    realTextureStorage2D(texture, levels, format, width, height);
+    allocated = true;
+  }
+  static void GLAD_API_PTR namedBufferStorage(GLuint buffer, GLsizeiptr size, const void* data,
+                                              GLbitfield flags) {
+    realNamedBufferStorage(buffer, size, data, flags);
+    allocated = true;
   }
 
   static void* versionTooLow(const char* name) {
@@ -129,14 +146,21 @@ struct FakeGl {
     if (std::strcmp(name, "glGetGraphicsResetStatus") == 0)
       return reinterpret_cast<void*>(&getGraphicsResetStatus);
     if (std::strcmp(name, "glGetError") == 0) return reinterpret_cast<void*>(&getError);
+    if (std::strcmp(name, "glTextureStorage2D") == 0) return reinterpret_cast<void*>(&textureStorage2D);
+    if (std::strcmp(name, "glNamedBufferStorage") == 0) return reinterpret_cast<void*>(&namedBufferStorage);
     return egl::HeadlessContext::getProcAddress(name);
   }
   static void install() {
     realGetIntegerv =
         reinterpret_cast<PFNGLGETINTEGERVPROC>(egl::HeadlessContext::getProcAddress("glGetIntegerv"));
     realGetError = reinterpret_cast<PFNGLGETERRORPROC>(egl::HeadlessContext::getProcAddress("glGetError"));
+    realTextureStorage2D = reinterpret_cast<PFNGLTEXTURESTORAGE2DPROC>(
+        egl::HeadlessContext::getProcAddress("glTextureStorage2D"));
+    realNamedBufferStorage = reinterpret_cast<PFNGLNAMEDBUFFERSTORAGEPROC>(
+        egl::HeadlessContext::getProcAddress("glNamedBufferStorage"));
     resetStatus = GL_NO_ERROR;
     outOfMemoryOnce = false;
+    allocated = false;
   }
 };
 

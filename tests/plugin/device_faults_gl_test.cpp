@@ -26,29 +26,52 @@ namespace {
 
 constexpr uint32_t kSize = 64;
 
-// glGetError and glGetGraphicsResetStatus as the test wants them. The backend reads glGetError once after
-// each allocation (and drains it only after an error), so the Nth read is the Nth allocation's check.
+// glGetError and glGetGraphicsResetStatus as the test wants them. The backend checks each allocation with
+// the first glGetError after it (it also reads the flags before some calls, for errors the host left
+// pending), so the first read after the Nth allocation is the Nth allocation's check.
 struct FaultyGl {
-  static inline uint32_t failErrorRead = 0;  // 0: never
-  static inline uint32_t errorReads = 0;
+  static inline uint32_t failAllocation = 0;  // whose check fails, counted from 1; 0: never
+  static inline uint32_t allocationsChecked = 0;
+  static inline bool allocated = false;  // an allocation ran since the last glGetError
   static inline GLenum resetStatus = GL_NO_ERROR;
   static inline PFNGLGETERRORPROC realGetError = nullptr;
+  static inline PFNGLTEXTURESTORAGE2DPROC realTextureStorage2D = nullptr;
+  static inline PFNGLNAMEDBUFFERSTORAGEPROC realNamedBufferStorage = nullptr;
 
   static GLenum GLAD_API_PTR getError() {
-    if (failErrorRead != 0 && ++errorReads == failErrorRead) return GL_OUT_OF_MEMORY;
+    const bool check = allocated;
+    allocated = false;
+    if (check && failAllocation != 0 && ++allocationsChecked == failAllocation) return GL_OUT_OF_MEMORY;
     return realGetError();
+  }
+  static void GLAD_API_PTR textureStorage2D(GLuint texture, GLsizei levels, GLenum format, GLsizei width,
+                                            GLsizei height) {
+    realTextureStorage2D(texture, levels, format, width, height);
+    allocated = true;
+  }
+  static void GLAD_API_PTR namedBufferStorage(GLuint buffer, GLsizeiptr size, const void* data,
+                                              GLbitfield flags) {
+    realNamedBufferStorage(buffer, size, data, flags);
+    allocated = true;
   }
   static GLenum GLAD_API_PTR getGraphicsResetStatus() { return resetStatus; }
   static void* load(const char* name) {
     if (std::strcmp(name, "glGetError") == 0) return reinterpret_cast<void*>(&getError);
+    if (std::strcmp(name, "glTextureStorage2D") == 0) return reinterpret_cast<void*>(&textureStorage2D);
+    if (std::strcmp(name, "glNamedBufferStorage") == 0) return reinterpret_cast<void*>(&namedBufferStorage);
     if (std::strcmp(name, "glGetGraphicsResetStatus") == 0)
       return reinterpret_cast<void*>(&getGraphicsResetStatus);
     return egl::HeadlessContext::getProcAddress(name);
   }
-  static void arm(uint32_t failRead) {
+  static void arm(uint32_t allocation) {
     realGetError = reinterpret_cast<PFNGLGETERRORPROC>(egl::HeadlessContext::getProcAddress("glGetError"));
-    failErrorRead = failRead;
-    errorReads = 0;
+    realTextureStorage2D = reinterpret_cast<PFNGLTEXTURESTORAGE2DPROC>(
+        egl::HeadlessContext::getProcAddress("glTextureStorage2D"));
+    realNamedBufferStorage = reinterpret_cast<PFNGLNAMEDBUFFERSTORAGEPROC>(
+        egl::HeadlessContext::getProcAddress("glNamedBufferStorage"));
+    failAllocation = allocation;
+    allocationsChecked = 0;
+    allocated = false;
     resetStatus = GL_NO_ERROR;
   }
 };
