@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -32,6 +33,13 @@
 #include "dermis/rhi/owned.h"
 
 namespace dermis {
+namespace egl {
+// Names the parameter in test listings ("GetParam() = compatibility").
+void PrintTo(GlProfile profile, std::ostream* out) {
+  *out << (profile == GlProfile::Core ? "core" : "compatibility");
+}
+}  // namespace egl
+
 namespace {
 
 #define ASSERT_OK(expr)                                                    \
@@ -647,7 +655,8 @@ TEST_P(HostState, ImportChecksTheHostTextureAndNeverDeletesIt) {
 }
 
 // A GL error the host raised and left pending is the host's: Dermis's calls that read the error flags
-// (resource creation, submit) still succeed, clear it, and log it as the host's (a warning), not as an error of theirs.
+// (resource creation, submit) still succeed, clear it, and log it as the host's (a warning), not as an error
+// of theirs.
 TEST_P(HostState, AnErrorTheHostLeftPendingIsReportedAsTheHosts) {
   std::vector<rhi::LogMessage> logged;
   std::vector<std::string> texts;
