@@ -1,5 +1,6 @@
-// The OpenGL 4.5 backend of the RHI, on core- and compatibility-profile contexts. Includes no GL header: the backend loads its own function table
-// through the host's getProcAddress, so hosts keep whatever GL loader they use.
+// The OpenGL 4.5 backend of the RHI, on core- and compatibility-profile contexts. Includes no GL header:
+// the backend loads its own function table through the host's getProcAddress, so hosts keep whatever GL
+// loader they use.
 //
 // Host contract: the device wraps the GL context that is current when createDevice() is called, and every
 // later call (the device's destructor included) must happen on a thread where that same context is current.
