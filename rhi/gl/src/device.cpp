@@ -2,7 +2,9 @@
 #include <algorithm>
 #include <string>
 
+#include "compatibility.h"
 #include "gl_device_impl.h"
+#include "gl_util.h"
 #include "loader.h"
 
 namespace dermis::rhi::gl {
@@ -11,7 +13,9 @@ Result<std::unique_ptr<Device>> createDevice(const GlDeviceDesc& desc) {
   // The table is large (over a thousand pointers): keep it off the stack.
   auto table = std::make_unique<GladGLContext>();
   DERMIS_TRY(loadGl(*table, desc.getProcAddress));
-  auto device = std::make_unique<GlDevice>(*table, desc.log);
+  CompatibilityGl compatibility;
+  DERMIS_TRY(loadCompatibilityGl(*table, desc.getProcAddress, compatibility));
+  auto device = std::make_unique<GlDevice>(*table, compatibility, desc.log);
   DERMIS_TRY(device->initialise(desc.debugOutput));
   return std::unique_ptr<Device>(std::move(device));
 }
@@ -43,7 +47,8 @@ uint32_t nativeTexture(const Device& device, TextureHandle texture) {
   return object ? object->name : 0;
 }
 
-GlDevice::GlDevice(const GladGLContext& gl, LogCallback log) : gl_(gl), log_(std::move(log)) {}
+GlDevice::GlDevice(const GladGLContext& gl, const CompatibilityGl& compatibility, LogCallback log)
+    : gl_(gl), compatibility_(compatibility), log_(std::move(log)) {}
 
 GlDevice::~GlDevice() {
   // After a reset the context's objects died with it, and a truly lost context must not be driven further.
@@ -122,6 +127,19 @@ Status GlDevice::checkReset() {
                      "): device lost; recreate the context and the device";
   log(LogLevel::Error, MessageId::DeviceLost, text);
   return makeError(ErrorCode::DeviceLost, MessageId::DeviceLost, std::move(text));
+}
+
+void GlDevice::takeHostErrors(const char* call) const {
+  // One flag per error kind: a few reads drain them all; the bound guards against a context that keeps
+  // reporting GL_CONTEXT_LOST (checkReset deals with that).
+  for (int i = 0; i < 8; ++i) {
+    const GLenum error = gl_.GetError();
+    if (error == GL_NO_ERROR) return;
+    log(LogLevel::Warning, MessageId::DeviceDebugMessage,
+        std::string(glErrorName(error)) + " was pending when " + call +
+            " was called: the host's own GL calls raised it before, not Dermis; cleared so that Dermis's "
+            "checks read only its own errors");
+  }
 }
 
 void GlDevice::reportStale(const char* kind, bool wasIssued) const {
