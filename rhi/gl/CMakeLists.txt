@@ -22,5 +22,5 @@ add_library(dermis::rhi_gl ALIAS dermis_rhi_gl)
 target_include_directories(dermis_rhi_gl
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(dermis_rhi_gl PUBLIC dermis::rhi PRIVATE dermis::rhi_common dermis::glad)
+target_link_libraries(dermis_rhi_gl PUBLIC dermis::rhi PRIVATE dermis::rhi_common dermis::glad $<BUILD_INTERFACE:dermis_rhi_internal>)
 dermis_set_warnings(dermis_rhi_gl)

@@ -19,5 +19,5 @@ add_library(dermis::rhi_vulkan ALIAS dermis_rhi_vulkan)
 target_include_directories(dermis_rhi_vulkan
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(dermis_rhi_vulkan PUBLIC dermis::rhi Vulkan::Vulkan PRIVATE dermis::rhi_common)
+target_link_libraries(dermis_rhi_vulkan PUBLIC dermis::rhi Vulkan::Vulkan PRIVATE dermis::rhi_common $<BUILD_INTERFACE:dermis_rhi_internal>)
 dermis_set_warnings(dermis_rhi_vulkan)

@@ -2,11 +2,11 @@
 # backend; no GPU needed.
 dermis_add_test(dermis_rhi_core_tests LABEL unit
   SOURCES rhi_core_test.cpp
-  LIBRARIES dermis::rhi)
+  LIBRARIES dermis::rhi dermis_rhi_internal)
 
 dermis_add_test(dermis_rhi_common_tests LABEL unit
   SOURCES command_recorder_test.cpp
-  LIBRARIES dermis::rhi_common)
+  LIBRARIES dermis::rhi_common dermis_rhi_internal)
 
 dermis_add_test(dermis_rhi_mock_tests LABEL unit
   SOURCES
@@ -20,4 +20,4 @@ dermis_add_test(dermis_rhi_mock_tests LABEL unit
 # 2^32 handle-pool cycles take about 10 s, too long for the unit loop.
 dermis_add_test(dermis_rhi_handle_wrap_tests LABEL slow
   SOURCES handle_wrap_test.cpp
-  LIBRARIES dermis::rhi)
+  LIBRARIES dermis::rhi dermis_rhi_internal)

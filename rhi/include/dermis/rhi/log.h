@@ -1,30 +1,16 @@
-// A host-installable log sink. Every line carries a stable MessageId so hosts can filter or count them.
+// The RHI logs through foundation's sink (dermis/foundation/log.h), with the RHI's own message ids.
 #pragma once
 
-#include <functional>
-#include <string_view>
-
+#include "dermis/foundation/log.h"
 #include "dermis/rhi/message_id.h"
 
 namespace dermis::rhi {
 
-enum class LogLevel : uint8_t { Debug, Info, Warning, Error };
-
-const char* logLevelName(LogLevel level);
-
-struct LogMessage {
-  LogLevel level = LogLevel::Info;
-  uint32_t id = 0;              // stable number (see Error::id)
-  const char* idName = "none";  // its dotted name
-  std::string_view text;
-};
-
-using LogCallback = std::function<void(const LogMessage&)>;
-
-// Writes "dermis warning [1200 rhi.texture.zero_size] ..." to stderr; the default sink (warnings and errors).
-void logToStderr(const LogMessage& message);
-
-// Sends `text` with `id` to `callback` (or the default sink when it is empty).
-void emitLog(const LogCallback& callback, LogLevel level, MessageId id, std::string_view text);
+using dermis::emitLog;
+using dermis::LogCallback;
+using dermis::LogLevel;
+using dermis::logLevelName;
+using dermis::LogMessage;
+using dermis::logToStderr;
 
 }  // namespace dermis::rhi

@@ -1,8 +1,8 @@
-#include "dermis/rhi/result.h"
+#include "dermis/foundation/result.h"
 
 #include <string>
 
-namespace dermis::rhi {
+namespace dermis {
 
 const char* errorCodeName(ErrorCode code) {
   switch (code) {
@@ -39,19 +39,4 @@ std::string Error::describe() const {
   return text;
 }
 
-Error makeError(ErrorCode code, MessageId id, std::string message) {
-  return Error{code, uint32_t(id), messageIdName(id), std::move(message)};
-}
-
-const char* messageIdName(MessageId id) {
-  switch (id) {
-#define DERMIS_RHI_MESSAGE_CASE(name, number, text) \
-  case MessageId::name:                             \
-    return text;
-    DERMIS_RHI_MESSAGE_IDS(DERMIS_RHI_MESSAGE_CASE)
-#undef DERMIS_RHI_MESSAGE_CASE
-  }
-  return "unknown";
-}
-
-}  // namespace dermis::rhi
+}  // namespace dermis

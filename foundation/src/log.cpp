@@ -1,8 +1,8 @@
-#include "dermis/rhi/log.h"
+#include "dermis/foundation/log.h"
 
 #include <cstdio>
 
-namespace dermis::rhi {
+namespace dermis {
 
 const char* logLevelName(LogLevel level) {
   switch (level) {
@@ -24,12 +24,11 @@ void logToStderr(const LogMessage& message) {
                int(message.text.size()), message.text.data());
 }
 
-void emitLog(const LogCallback& callback, LogLevel level, MessageId id, std::string_view text) {
-  LogMessage message{level, uint32_t(id), messageIdName(id), text};
+void emitLog(const LogCallback& callback, const LogMessage& message) {
   if (callback)
     callback(message);
   else
     logToStderr(message);
 }
 
-}  // namespace dermis::rhi
+}  // namespace dermis
