@@ -41,6 +41,7 @@ function(dermis_add_test name)
   endif()
 endfunction()
 
+add_subdirectory(foundation)
 add_subdirectory(mock)
 add_subdirectory(gl)
 add_subdirectory(import)

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "dermis/reference/message_id.h"
+
 namespace dermis::bench {
 namespace {
 
@@ -10,7 +12,8 @@ constexpr char kMagic[8] = {'D', 'R', 'M', 'S', 'C', 'A', 'G', '1'};
 constexpr uint64_t kMaxElements = uint64_t(1) << 28;
 
 Error cacheError(const std::filesystem::path& path, const std::string& what) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::ReferenceCache, path.string() + ": " + what);
+  return makeError(ErrorCode::InvalidArgument, reference::MessageId::ReferenceCache,
+                   path.string() + ": " + what);
 }
 
 template <class T>

@@ -58,7 +58,7 @@ Result<glm::dvec3> finalImageError(rhi::Device& device, const Renderer& renderer
                                    uint32_t height) {
   DERMIS_ASSIGN_OR_RETURN(Renderer::DebugTexture blurred, renderer.debugTexture(id, DebugView::BlurredLight));
   if (blurred.width != reference.width || blurred.height != reference.height)
-    return makeError(ErrorCode::InvalidArgument, MessageId::ReferenceMismatch,
+    return makeError(ErrorCode::InvalidArgument, reference::MessageId::ReferenceMismatch,
                      "the light texture and the reference differ in size");
   ShaderCache shaders(device);
   FinalPass::Config config;

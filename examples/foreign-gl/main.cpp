@@ -38,7 +38,7 @@ struct Rgb {
 };
 
 Status fail(std::string message) {
-  return makeError(ErrorCode::InvalidData, MessageId::GlHostTarget, std::move(message));
+  return makeError(ErrorCode::InvalidData, gl::MessageId::GlHostTarget, std::move(message));
 }
 
 Status run(const Options& options) {

@@ -17,7 +17,7 @@ float srgbToLinear(float encoded) {
 Status writeScreenshot(const std::filesystem::path& path, std::span<const uint8_t> rgba, uint32_t width,
                        uint32_t height) {
   if (rgba.size() != size_t(width) * height * 4)
-    return makeError(ErrorCode::InvalidArgument, MessageId::ImageSize,
+    return makeError(ErrorCode::InvalidArgument, dermis::image::MessageId::ImageSize,
                      "screenshot: " + std::to_string(rgba.size()) + " bytes for " + std::to_string(width) +
                          "x" + std::to_string(height) + " RGBA pixels");
   const bool linear = path.extension() == ".exr";

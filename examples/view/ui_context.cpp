@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "dermis/rhi/message_id.h"
+
 namespace dermis::view {
 
 Result<std::unique_ptr<UiContext>> UiContext::create(GLFWwindow* window, Api api) {

@@ -12,7 +12,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
+#include "dermis/image_message_id.h"
 
 namespace dermis::image {
 

@@ -10,7 +10,8 @@
 #include <span>
 #include <string_view>
 
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
+#include "dermis/image_message_id.h"
 
 namespace dermis::image {
 

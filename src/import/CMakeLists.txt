@@ -17,7 +17,8 @@ add_library(dermis_import STATIC
   uri.cpp
   weights.cpp
   weld.cpp
-  material_convert.cpp)
+  material_convert.cpp
+  message_id.cpp)
 add_library(dermis::import ALIAS dermis_import)
 target_include_directories(dermis_import PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 # tinygltf's and nlohmann's headers come in as SYSTEM includes (imported targets), so their warnings stay theirs.

@@ -11,7 +11,7 @@ namespace dermis::import::detail {
 namespace {
 
 Error animationError(std::string message) {
-  return importError(MessageId::GltfAnimation, std::move(message));
+  return importError(dermis::MessageId::GltfAnimation, std::move(message));
 }
 
 std::optional<AnimationPath> pathOf(const std::string& path) {

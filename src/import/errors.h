@@ -6,11 +6,15 @@
 #include <utility>
 #include <vector>
 
+#include "dermis/foundation/result.h"
+#include "dermis/import/message_id.h"
 #include "dermis/result.h"
 
 namespace dermis::import::detail {
 
-inline Error importError(MessageId id, std::string message, ErrorCode code = ErrorCode::InvalidData) {
+// `id` is the import library's own (MessageId) or, for faults of the core's data types, the core's.
+template <MessageIdEnum Id>
+Error importError(Id id, std::string message, ErrorCode code = ErrorCode::InvalidData) {
   return makeError(code, id, std::move(message));
 }
 
@@ -21,7 +25,12 @@ inline Error withContext(Error error, std::string_view context) {
 }
 
 struct Warning {
-  MessageId id = MessageId::GltfWarning;
+  template <MessageIdEnum Id>
+  Warning(Id messageId, std::string message)
+      : id(uint32_t(messageId)), idName(messageIdName(messageId)), text(std::move(message)) {}
+
+  uint32_t id = 0;
+  const char* idName = "none";
   std::string text;
 };
 using Warnings = std::vector<Warning>;

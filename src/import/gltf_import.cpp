@@ -32,7 +32,7 @@ Result<Selection> selectMesh(const tinygltf::Model& model, int requested) {
   if (model.meshes.empty()) return importError(MessageId::GltfNoMesh, "the asset has no meshes");
   for (size_t n = 0; n < model.nodes.size(); ++n)
     if (model.nodes[n].mesh >= int64_t(model.meshes.size()))
-      return importError(MessageId::GltfHierarchy,
+      return importError(dermis::MessageId::GltfHierarchy,
                          "node " + std::to_string(n) + " names mesh " + std::to_string(model.nodes[n].mesh) +
                              ", but there are " + std::to_string(model.meshes.size()) + " meshes");
   Selection selection;
@@ -100,12 +100,12 @@ void report(const Warnings& warnings, const std::string& name, const ImportOptio
             ImportedCharacter& character) {
   for (const Warning& warning : warnings) {
     character.warnings.push_back(name + ": " + warning.text);
-    const rhi::LogMessage message{rhi::LogLevel::Warning, uint32_t(warning.id), messageIdName(warning.id),
+    const LogMessage message{LogLevel::Warning, warning.id, warning.idName,
                                   character.warnings.back()};
     if (options.log)
       options.log(message);
     else
-      rhi::logToStderr(message);
+      logToStderr(message);
   }
 }
 
@@ -125,7 +125,7 @@ Result<ImportedCharacter> run(std::span<const std::byte> data, const std::string
     report(warnings, name, options, *character);
     return character;
   } catch (const std::bad_alloc&) {
-    return importError(MessageId::MeshTooLarge, name + ": out of memory while importing",
+    return importError(dermis::MessageId::MeshTooLarge, name + ": out of memory while importing",
                        ErrorCode::OutOfMemory);
   } catch (const std::exception& e) {
     return importError(MessageId::GltfParse, name + ": unexpected error: " + e.what());

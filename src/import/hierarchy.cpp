@@ -13,7 +13,7 @@ namespace dermis::import::detail {
 namespace {
 
 Error hierarchyError(std::string message) {
-  return importError(MessageId::GltfHierarchy, std::move(message));
+  return importError(dermis::MessageId::GltfHierarchy, std::move(message));
 }
 
 std::string nodeName(const tinygltf::Model& model, size_t index) {

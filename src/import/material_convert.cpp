@@ -10,7 +10,7 @@ namespace dermis::import {
 namespace {
 
 Error invalid(const MaterialDesc& desc, const std::string& map, const std::string& problem) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::MaterialInvalid,
+  return makeError(ErrorCode::InvalidArgument, dermis::MessageId::MaterialInvalid,
                    "material '" + desc.name + "' " + map + ": " + problem);
 }
 

@@ -125,7 +125,7 @@ Result<MaterialTexture> resolve(const Document& document, const TextureRef& ref,
   const tinygltf::Image& image = document.model.images[size_t(ref.image)];
   const bool external = !image.uri.empty() && !isDataUri(image.uri);
   if (external && !document.baseDir)
-    return importError(MessageId::ImageRead,
+    return importError(dermis::image::MessageId::ImageRead,
                        "image " + std::to_string(ref.image) + " is the external file '" + image.uri +
                            "', but in-memory imports read no files",
                        ErrorCode::Io);
@@ -135,7 +135,7 @@ Result<MaterialTexture> resolve(const Document& document, const TextureRef& ref,
   if (!source.loadTextures) return texture;
   if (image.image.empty()) {
     if (!external)
-      return importError(MessageId::ImageRead, "image " + std::to_string(ref.image) + " has no data");
+      return importError(dermis::image::MessageId::ImageRead, "image " + std::to_string(ref.image) + " has no data");
     // tinygltf only warns about an external image it cannot read; loading the file reports it properly.
     DERMIS_ASSIGN_OR_RETURN(texture.image, loadTextureFile(file, role));
     return texture;

@@ -52,7 +52,7 @@ Result<std::vector<Vec>> readAttribute(const tinygltf::Model& model, int accesso
   for (size_t i = 0; i < values->size(); ++i)
     for (int c = 0; c < Vec::length(); ++c)
       if (!std::isfinite(float((*values)[i][c])))
-        return importError(MessageId::MeshNonFinite,
+        return importError(dermis::MessageId::MeshNonFinite,
                            where + ": " + std::string(use.what) + " " + std::to_string(i) + " (accessor " +
                                std::to_string(accessor) + ") is not finite (NaN or Inf)");
   return values;
@@ -72,7 +72,7 @@ Status readSkinAttributes(const tinygltf::Model& model, const tinygltf::Primitiv
   const int jointsAccessor = attributeAccessor(gltf, "JOINTS_0");
   const int weightsAccessor = attributeAccessor(gltf, "WEIGHTS_0");
   if (jointsAccessor < 0 || weightsAccessor < 0)
-    return importError(MessageId::GltfSkin, where + " lacks JOINTS_0 or WEIGHTS_0, but its node has a skin");
+    return importError(dermis::MessageId::GltfSkin, where + " lacks JOINTS_0 or WEIGHTS_0, but its node has a skin");
   const size_t n = out.positions.size();
   DERMIS_ASSIGN_OR_RETURN(
       out.weights, readAttribute<glm::vec4>(model, weightsAccessor,
@@ -212,7 +212,7 @@ Result<MeshSoup> importMesh(const tinygltf::Model& model, int meshIndex, const M
   size_t vertexTotal = 0;
   for (const Primitive& p : primitives) vertexTotal += p.positions.size();
   if (vertexTotal >= (size_t(1) << 31))
-    return importError(MessageId::MeshTooLarge, "mesh " + std::to_string(meshIndex) + " has " +
+    return importError(dermis::MessageId::MeshTooLarge, "mesh " + std::to_string(meshIndex) + " has " +
                                                     std::to_string(vertexTotal) +
                                                     " vertices, more than 2^31");
   for (size_t p = 0; p < primitives.size(); ++p) {

@@ -11,7 +11,7 @@ namespace dermis::import::detail {
 namespace {
 
 Error skinError(std::string message) {
-  return importError(MessageId::GltfSkin, std::move(message));
+  return importError(dermis::MessageId::GltfSkin, std::move(message));
 }
 
 bool finite(const glm::mat4& m) {

@@ -11,7 +11,7 @@ namespace {
 
 Result<image::Image> shape(image::Image image, TextureRole role, std::string_view name) {
   if (image.channels == 0 || image.pixels.size() != size_t(image.width) * image.height * image.channels)
-    return importError(MessageId::ImageFormat,
+    return importError(dermis::image::MessageId::ImageFormat,
                        "image '" + std::string(name) + "' decoded to inconsistent pixel data");
   switch (role) {
     case TextureRole::BaseColor:
@@ -21,7 +21,7 @@ Result<image::Image> shape(image::Image image, TextureRole role, std::string_vie
     case TextureRole::Normal:
       // xyz in RGB; a two-channel file is grey + alpha, not a normal map.
       if (image.channels < 3)
-        return importError(MessageId::ImageFormat, "normal map '" + std::string(name) + "' has " +
+        return importError(dermis::image::MessageId::ImageFormat, "normal map '" + std::string(name) + "' has " +
                                                        std::to_string(image.channels) +
                                                        " channels; a tangent-space normal map needs RGB");
       image.srgb = false;
@@ -47,7 +47,7 @@ Result<image::Image> shape(image::Image image, TextureRole role, std::string_vie
 Result<image::Image> loadTextureFile(const std::filesystem::path& path, TextureRole role) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    return importError(MessageId::ImageRead, "image file '" + path.string() + "' not found", ErrorCode::Io);
+    return importError(dermis::image::MessageId::ImageRead, "image file '" + path.string() + "' not found", ErrorCode::Io);
   DERMIS_ASSIGN_OR_RETURN(image::Image image, image::readImage(path));
   return shape(std::move(image), role, path.string());
 }

@@ -8,7 +8,7 @@ namespace {
 constexpr double kSumTolerance = 1e-3;
 
 Error weightError(const std::string& where, size_t vertex, const std::string& problem) {
-  return importError(MessageId::MeshBadWeights, where + ": vertex " + std::to_string(vertex) + " " + problem);
+  return importError(dermis::MessageId::MeshBadWeights, where + ": vertex " + std::to_string(vertex) + " " + problem);
 }
 
 }  // namespace
@@ -36,7 +36,7 @@ Status normaliseWeights(std::vector<glm::vec4>& weights, const std::string& wher
     }
   }
   if (renormalised > 0)
-    warnings.push_back({MessageId::MeshWeightsRenormalised,
+    warnings.push_back({dermis::MessageId::MeshWeightsRenormalised,
                         where + ": the weights of " + std::to_string(renormalised) +
                             " vertices did not sum to 1 (worst: vertex " + std::to_string(worstVertex) +
                             ", sum " + std::to_string(worstSum) + "); renormalised"});
@@ -49,7 +49,7 @@ Status checkJoints(std::vector<glm::uvec4>& joints, const std::vector<glm::vec4>
     for (int i = 0; i < 4; ++i) {
       if (joints[v][i] < jointCount) continue;
       if (weights[v][i] != 0.0f)
-        return importError(MessageId::GltfSkin, where + ": vertex " + std::to_string(v) + " names joint " +
+        return importError(dermis::MessageId::GltfSkin, where + ": vertex " + std::to_string(v) + " names joint " +
                                                     std::to_string(joints[v][i]) + " with weight " +
                                                     std::to_string(weights[v][i]) + ", but the skin has " +
                                                     std::to_string(jointCount) + " joints");

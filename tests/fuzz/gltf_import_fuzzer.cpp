@@ -23,7 +23,7 @@ void requireValid(const dermis::Status& status, const char* what) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   dermis::import::ImportOptions options;
-  options.log = [](const dermis::rhi::LogMessage&) {};  // warnings are expected; stderr stays for findings
+  options.log = [](const dermis::LogMessage&) {};  // warnings are expected; stderr stays for findings
   // The name only labels messages: importGltfFromMemory tells .glb from .gltf by the magic itself.
   auto imported =
       dermis::import::importGltfFromMemory(std::as_bytes(std::span(data, size)), "fuzz.gltf", options);

@@ -34,7 +34,7 @@ TEST(EglHeadlessContext, FailsWithErrorForImpossibleVersion) {
   // No driver offers OpenGL 9.9: the error must name the step and the EGL error, not crash.
   auto context = egl::HeadlessContext::create({9, 9, false});
   ASSERT_FALSE(context.ok());
-  EXPECT_EQ(context.error().id, uint32_t(dermis::MessageId::EglContext)) << context.error().describe();
+  EXPECT_EQ(context.error().id, uint32_t(dermis::egl::MessageId::EglContext)) << context.error().describe();
   EXPECT_NE(context.error().message.find("eglCreateContext"), std::string::npos)
       << context.error().describe();
   EXPECT_NE(context.error().message.find("EGL_"), std::string::npos) << context.error().describe();

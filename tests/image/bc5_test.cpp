@@ -226,7 +226,7 @@ TEST(BC5Errors, ZeroSizeImageIsImageSize) {
   for (const Image& image : {Image{}, makeImage(0, 4, 2, [](uint32_t, uint32_t, uint32_t) { return 0.f; })}) {
     Result<std::vector<std::byte>> blocks = compressBC5(image);
     ASSERT_FALSE(blocks.ok());
-    EXPECT_EQ(blocks.error().id, uint32_t(MessageId::ImageSize));
+    EXPECT_EQ(blocks.error().id, uint32_t(dermis::image::MessageId::ImageSize));
     EXPECT_NE(blocks.error().message.find("compressBC5"), std::string::npos) << blocks.error().message;
   }
 }
@@ -236,14 +236,14 @@ TEST(BC5Errors, MismatchedPixelBufferIsImageSize) {
   image.pixels.resize(10);
   Result<std::vector<std::byte>> blocks = compressBC5(image);
   ASSERT_FALSE(blocks.ok());
-  EXPECT_EQ(blocks.error().id, uint32_t(MessageId::ImageSize));
+  EXPECT_EQ(blocks.error().id, uint32_t(dermis::image::MessageId::ImageSize));
 }
 
 TEST(BC5Errors, OneChannelIsImageFormat) {
   Result<std::vector<std::byte>> blocks =
       compressBC5(makeImage(4, 4, 1, [](uint32_t, uint32_t, uint32_t) { return 0.f; }));
   ASSERT_FALSE(blocks.ok());
-  EXPECT_EQ(blocks.error().id, uint32_t(MessageId::ImageFormat));
+  EXPECT_EQ(blocks.error().id, uint32_t(dermis::image::MessageId::ImageFormat));
 }
 
 TEST(BC5Errors, DecompressChecksSizes) {
@@ -253,11 +253,11 @@ TEST(BC5Errors, DecompressChecksSizes) {
        {std::pair{0u, 4u}, std::pair{4u, 0u}, std::pair{5u, 4u}, std::pair{kMaxImageExtent + 4, 4u}}) {
     Result<Image> image = decompressBC5(oneBlock, w, h);
     ASSERT_FALSE(image.ok()) << w << "x" << h;
-    EXPECT_EQ(image.error().id, uint32_t(MessageId::ImageSize));
+    EXPECT_EQ(image.error().id, uint32_t(dermis::image::MessageId::ImageSize));
   }
   Result<Image> shortData = decompressBC5(std::span(oneBlock).first(15), 4, 4);
   ASSERT_FALSE(shortData.ok());
-  EXPECT_EQ(shortData.error().id, uint32_t(MessageId::ImageSize));
+  EXPECT_EQ(shortData.error().id, uint32_t(dermis::image::MessageId::ImageSize));
 }
 
 }  // namespace

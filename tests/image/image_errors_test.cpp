@@ -64,31 +64,31 @@ std::filesystem::path cutCopy(const std::string& name, std::span<const std::byte
 
 TEST(ImageErrors, MissingFileIsImageRead) {
   const auto path = scratchPath("does-not-exist.png");
-  const Error error = expectReadFails(path, MessageId::ImageRead);
+  const Error error = expectReadFails(path, dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("not found"), std::string::npos) << error.message;
-  expectReadFails(dermis::test::outputDir(), MessageId::ImageRead);  // a directory
+  expectReadFails(dermis::test::outputDir(), dermis::image::MessageId::ImageRead);  // a directory
 }
 
 TEST(ImageErrors, TextFileNamedPngIsImageFormatWithOiiosMessage) {
   const auto path = scratchPath("notes.png");
   test::writeText(path, "These are not the pixels you are looking for.\n");
-  const Error error = expectReadFails(path, MessageId::ImageFormat);
+  const Error error = expectReadFails(path, dermis::image::MessageId::ImageFormat);
   EXPECT_NE(error.message.find("Not a PNG file"), std::string::npos) << error.message;  // OIIO's own words
 }
 
 TEST(ImageErrors, UnknownTypeIsImageFormat) {
   const auto path = scratchPath("notes.txt");
   test::writeText(path, "plain text\n");
-  expectReadFails(path, MessageId::ImageFormat);
+  expectReadFails(path, dermis::image::MessageId::ImageFormat);
   const std::string text = "plain text\n";
-  expectMemoryReadFails(std::as_bytes(std::span(text)), "notes.txt", MessageId::ImageFormat);
+  expectMemoryReadFails(std::as_bytes(std::span(text)), "notes.txt", dermis::image::MessageId::ImageFormat);
 }
 
 TEST(ImageErrors, EmptyDataIsImageRead) {
   const auto path = scratchPath("empty.png");
   test::writeText(path, "");
-  expectReadFails(path, MessageId::ImageRead);
-  expectMemoryReadFails({}, "empty.png", MessageId::ImageRead);
+  expectReadFails(path, dermis::image::MessageId::ImageRead);
+  expectMemoryReadFails({}, "empty.png", dermis::image::MessageId::ImageRead);
 }
 
 TEST(ImageErrors, TruncatedPngIsImageRead) {
@@ -97,9 +97,9 @@ TEST(ImageErrors, TruncatedPngIsImageRead) {
   // Cut inside the pixel data, inside IHDR, and right after the signature.
   for (size_t keep : {png.size() / 2, size_t(20), size_t(8), png.size() - 1}) {
     SCOPED_TRACE(keep);
-    const Error error = expectReadFails(cutCopy("cut.png", png, keep), MessageId::ImageRead);
+    const Error error = expectReadFails(cutCopy("cut.png", png, keep), dermis::image::MessageId::ImageRead);
     EXPECT_NE(error.message.find("truncated"), std::string::npos) << error.message;
-    expectMemoryReadFails(std::span(png).first(keep), "cut-in-memory.png", MessageId::ImageRead);
+    expectMemoryReadFails(std::span(png).first(keep), "cut-in-memory.png", dermis::image::MessageId::ImageRead);
   }
 }
 
@@ -117,7 +117,7 @@ TEST(ImageErrors, CorruptPngIsImageRead) {
   png[dataStart + length / 2] ^= std::byte{0x5a};
   const auto path = scratchPath("corrupt.png");
   test::writeBytes(path, png);
-  const Error error = expectReadFails(path, MessageId::ImageRead);
+  const Error error = expectReadFails(path, dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("CRC"), std::string::npos) << error.message;
 }
 
@@ -129,12 +129,12 @@ TEST(ImageErrors, DamagedPngImageDataIsImageRead) {
   std::vector<uint8_t> rows = test::scanlines8(32, 16, 3, value);
 
   std::vector<uint8_t> short_rows(rows.begin(), rows.begin() + std::ptrdiff_t(rows.size() / 2));
-  Error error = expectMemoryReadFails(test::framePng(layout, short_rows), "short.png", MessageId::ImageRead);
+  Error error = expectMemoryReadFails(test::framePng(layout, short_rows), "short.png", dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("ends before the last scanline"), std::string::npos) << error.message;
 
   std::vector<uint8_t> badFilter = rows;
   badFilter[(1 + 32 * 3) * 5] = 9;  // the filter byte of row 5
-  error = expectMemoryReadFails(test::framePng(layout, badFilter), "filter.png", MessageId::ImageRead);
+  error = expectMemoryReadFails(test::framePng(layout, badFilter), "filter.png", dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("filter"), std::string::npos) << error.message;
 
   // Garbage for a deflate stream, with a correct CRC.
@@ -143,7 +143,7 @@ TEST(ImageErrors, DamagedPngImageDataIsImageRead) {
   test::appendPngChunk(png, "IHDR", test::pngHeaderChunkData(32, 16, 8, 2));
   test::appendPngChunk(png, "IDAT", std::vector<std::byte>(64, std::byte{0xff}));
   test::appendPngChunk(png, "IEND", {});
-  error = expectMemoryReadFails(png, "deflate.png", MessageId::ImageRead);
+  error = expectMemoryReadFails(png, "deflate.png", dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("damaged"), std::string::npos) << error.message;
 }
 
@@ -173,7 +173,7 @@ TEST(ImageErrors, InvalidPngPaletteIsImageFormat) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const Error error =
-        expectMemoryReadFails(test::framePng(paletted, rows, c.chunks), c.name, MessageId::ImageFormat);
+        expectMemoryReadFails(test::framePng(paletted, rows, c.chunks), c.name, dermis::image::MessageId::ImageFormat);
     EXPECT_NE(error.message.find(c.mention), std::string::npos) << error.message;
   }
   // The same sizes are fine as a suggested palette of an RGB image, which libpng only warns about quietly.
@@ -193,14 +193,14 @@ TEST(ImageErrors, AbsurdPngHeaderIsImageSizeBeforeAnyAllocation) {
   std::copy(huge.begin(), huge.end(), png.begin() + 8);  // same length: replaces the 1x1 IHDR in place
   const auto path = scratchPath("huge.png");
   test::writeBytes(path, png);
-  const Error error = expectReadFails(path, MessageId::ImageSize);
+  const Error error = expectReadFails(path, dermis::image::MessageId::ImageSize);
   EXPECT_NE(error.message.find("100000x100000"), std::string::npos) << error.message;
-  expectMemoryReadFails(png, "huge-in-memory.png", MessageId::ImageSize);
+  expectMemoryReadFails(png, "huge-in-memory.png", dermis::image::MessageId::ImageSize);
 
   std::vector<std::byte> zero;
   test::appendPngChunk(zero, "IHDR", test::pngHeaderChunkData(0, 16, 8, 2));
   std::copy(zero.begin(), zero.end(), png.begin() + 8);
-  expectMemoryReadFails(png, "zero-width.png", MessageId::ImageSize);
+  expectMemoryReadFails(png, "zero-width.png", dermis::image::MessageId::ImageSize);
 }
 
 TEST(ImageErrors, AbsurdHeaderInOtherFormatsIsImageSize) {
@@ -215,7 +215,7 @@ TEST(ImageErrors, AbsurdHeaderInOtherFormatsIsImageSize) {
   tga[16] = std::byte{24};
   const auto path = scratchPath("huge.tga");
   test::writeBytes(path, tga);
-  expectReadFails(path, MessageId::ImageSize);
+  expectReadFails(path, dermis::image::MessageId::ImageSize);
 }
 
 TEST(ImageErrors, TruncatedJpegAndExrAreImageRead) {
@@ -223,7 +223,7 @@ TEST(ImageErrors, TruncatedJpegAndExrAreImageRead) {
     SCOPED_TRACE(name);
     const auto bytes = writtenFile(name);
     const std::string cutName = std::string("cut-") + name;
-    const Error error = expectReadFails(cutCopy(cutName, bytes, bytes.size() / 2), MessageId::ImageRead);
+    const Error error = expectReadFails(cutCopy(cutName, bytes, bytes.size() / 2), dermis::image::MessageId::ImageRead);
     EXPECT_NE(error.message.find("truncated or damaged"), std::string::npos) << error.message;
   }
 }
@@ -244,8 +244,8 @@ TEST(ImageErrors, ExrAttributeLargerThanTheFileIsImageReadBeforeAnyAllocation) {
   std::memcpy(bytes.data() + sizeAt, &huge, 4);
   const auto path = scratchPath("attribute-huge.exr");
   test::writeBytes(path, bytes);
-  for (const Error& error : {expectReadFails(path, MessageId::ImageRead),
-                             expectMemoryReadFails(bytes, "attribute-huge.exr", MessageId::ImageRead)})
+  for (const Error& error : {expectReadFails(path, dermis::image::MessageId::ImageRead),
+                             expectMemoryReadFails(bytes, "attribute-huge.exr", dermis::image::MessageId::ImageRead)})
     EXPECT_NE(error.message.find("declares 2147483647 bytes"), std::string::npos) << error.message;
 }
 
@@ -256,7 +256,7 @@ TEST(ImageErrors, UnsupportedOutputExtensionIsImageWrite) {
     Status status = okStatus();
     const std::string printed = stderrOf([&] { status = writeImage(path, image); });
     ASSERT_FALSE(status.ok()) << name;
-    expectError(status.error(), MessageId::ImageWrite, path.string());
+    expectError(status.error(), dermis::image::MessageId::ImageWrite, path.string());
     EXPECT_EQ(printed, "");
     EXPECT_FALSE(std::filesystem::exists(path));
   }
@@ -268,7 +268,7 @@ TEST(ImageErrors, WriteIntoMissingDirectoryIsImageWrite) {
   Status status = okStatus();
   const std::string printed = stderrOf([&] { status = writeImage(path, image); });
   ASSERT_FALSE(status.ok());
-  expectError(status.error(), MessageId::ImageWrite, path.string());
+  expectError(status.error(), dermis::image::MessageId::ImageWrite, path.string());
   EXPECT_EQ(printed, "");
 }
 
@@ -280,12 +280,12 @@ TEST(ImageErrors, WritingAnInvalidImageIsImageWrite) {
     const auto path = scratchPath("invalid.png");
     const Status status = writeImage(path, *image);
     ASSERT_FALSE(status.ok());
-    expectError(status.error(), MessageId::ImageWrite, path.string());
+    expectError(status.error(), dermis::image::MessageId::ImageWrite, path.string());
     EXPECT_FALSE(std::filesystem::exists(path));
   }
   const Status empty = writeImage(scratchPath("empty-image.exr"), Image{});
   ASSERT_FALSE(empty.ok());
-  EXPECT_EQ(empty.error().id, uint32_t(MessageId::ImageWrite));
+  EXPECT_EQ(empty.error().id, uint32_t(dermis::image::MessageId::ImageWrite));
 }
 
 }  // namespace

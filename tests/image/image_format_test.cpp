@@ -91,13 +91,13 @@ TEST(ImageFormat, TgaIsChosenByItsHeaderOrExtension) {
   odd[1] = std::byte{7};
   Result<Image> refused = readBothWays(odd, "odd.tga");
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().id, uint32_t(MessageId::ImageFormat)) << refused.error().describe();
+  EXPECT_EQ(refused.error().id, uint32_t(dermis::image::MessageId::ImageFormat)) << refused.error().describe();
   EXPECT_NE(refused.error().message.find("not readable as TGA (chosen by the extension '.tga'"),
             std::string::npos)
       << refused.error().message;
   Result<Image> unknown = readBothWays(odd, "odd.bin");
   ASSERT_FALSE(unknown.ok());
-  EXPECT_EQ(unknown.error().id, uint32_t(MessageId::ImageFormat)) << unknown.error().describe();
+  EXPECT_EQ(unknown.error().id, uint32_t(dermis::image::MessageId::ImageFormat)) << unknown.error().describe();
   EXPECT_NE(unknown.error().message.find("'.bin'"), std::string::npos) << unknown.error().message;
 }
 
@@ -112,7 +112,7 @@ TEST(ImageFormat, UnknownDataIsImageFormatNamingWhatWasSeen) {
       error = image.error();
     });
     EXPECT_EQ(printed, "");
-    EXPECT_EQ(error.id, uint32_t(MessageId::ImageFormat)) << error.describe();
+    EXPECT_EQ(error.id, uint32_t(dermis::image::MessageId::ImageFormat)) << error.describe();
     EXPECT_NE(error.message.find(name), std::string::npos) << error.message;
     EXPECT_NE(error.message.find("70 6c 61 69 6e"), std::string::npos) << error.message;  // "plain" in hex
     EXPECT_NE(error.message.find("'plain te'"), std::string::npos) << error.message;
@@ -157,7 +157,7 @@ TEST(ImageFormat, DamagedDataOfAKnownFormatFailsFastNamingTheFormat) {
     });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(printed, "");
-    EXPECT_EQ(error.id, uint32_t(MessageId::ImageRead)) << error.describe();
+    EXPECT_EQ(error.id, uint32_t(dermis::image::MessageId::ImageRead)) << error.describe();
     EXPECT_NE(error.message.find(c.name), std::string::npos) << error.message;
     EXPECT_NE(error.message.find(std::string("read as ") + c.format + " (chosen by its signature"),
               std::string::npos)
@@ -181,7 +181,7 @@ TEST(ImageFormat, HeaderExtentsTheDataCannotHoldAreRefusedBeforeAnyAllocation) {
                             0x00, 0xff, 0xf6, 0x00, 0x50, 0xc8, 0x50, 0x50, 0xc8, 0xa0, 0x50, 0xc8});
   Result<Image> truncated = readBothWays(tga, "fuzz.tga");
   ASSERT_FALSE(truncated.ok());
-  EXPECT_EQ(truncated.error().id, uint32_t(MessageId::ImageRead)) << truncated.error().describe();
+  EXPECT_EQ(truncated.error().id, uint32_t(dermis::image::MessageId::ImageRead)) << truncated.error().describe();
   EXPECT_NE(truncated.error().message.find("declares 104647174 pixels"), std::string::npos)
       << truncated.error().message;
 
@@ -189,7 +189,7 @@ TEST(ImageFormat, HeaderExtentsTheDataCannotHoldAreRefusedBeforeAnyAllocation) {
   gif.resize(4096, std::byte{0x2c});
   Result<Image> huge = readBothWays(gif, "huge.gif");
   ASSERT_FALSE(huge.ok());
-  EXPECT_EQ(huge.error().id, uint32_t(MessageId::ImageSize)) << huge.error().describe();
+  EXPECT_EQ(huge.error().id, uint32_t(dermis::image::MessageId::ImageSize)) << huge.error().describe();
   EXPECT_NE(huge.error().message.find("65535x65535"), std::string::npos) << huge.error().message;
 }
 

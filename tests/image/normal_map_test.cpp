@@ -160,10 +160,10 @@ TEST(NormalMapBC5, NeedsThreeChannels) {
   Result<std::vector<std::byte>> blocks =
       encodeNormalMapBC5(makeImage(4, 4, 2, [](uint32_t, uint32_t, uint32_t) { return 0.5f; }));
   ASSERT_FALSE(blocks.ok());
-  EXPECT_EQ(blocks.error().id, uint32_t(MessageId::ImageFormat));
+  EXPECT_EQ(blocks.error().id, uint32_t(dermis::image::MessageId::ImageFormat));
   Result<std::vector<std::byte>> empty = encodeNormalMapBC5(Image{});
   ASSERT_FALSE(empty.ok());
-  EXPECT_EQ(empty.error().id, uint32_t(MessageId::ImageSize));
+  EXPECT_EQ(empty.error().id, uint32_t(dermis::image::MessageId::ImageSize));
 }
 
 }  // namespace

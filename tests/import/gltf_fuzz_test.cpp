@@ -21,7 +21,7 @@ void expectValidOrError(const Result<ImportedCharacter>& result, int iteration) 
 
 ImportOptions quiet() {
   ImportOptions options;
-  options.log = [](const rhi::LogMessage&) {};
+  options.log = [](const LogMessage&) {};
   return options;
 }
 

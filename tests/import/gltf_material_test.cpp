@@ -159,7 +159,7 @@ TEST(GltfMaterial, MissingImageFileNamesTheFile) {
       simpleSkinWithMaterial({{"extras", {{"dermis", {{"normalMap", "missing-normals.png"}}}}}});
   writeFile(dir / "skin.gltf", edit.text());
   EXPECT_TRUE(
-      failsWith(importGltf(dir / "skin.gltf"), MessageId::ImageRead, {"missing-normals.png", "normal map"}));
+      failsWith(importGltf(dir / "skin.gltf"), dermis::image::MessageId::ImageRead, {"missing-normals.png", "normal map"}));
 }
 
 TEST(GltfMaterial, ImageOfUnsupportedTypeIsAnImageFormatError) {
@@ -168,7 +168,7 @@ TEST(GltfMaterial, ImageOfUnsupportedTypeIsAnImageFormatError) {
   writeFile(dir / "x.png", "this is a text file, not a PNG\n");
   writeFile(dir / "skin.dermis.json", "{\"specularMap\": \"x.png\"}");
   writeFile(dir / "skin.gltf", GltfEdit::load(assetPath(kSimpleSkin)).text());
-  EXPECT_TRUE(failsWith(importGltf(dir / "skin.gltf"), MessageId::ImageFormat, {"x.png"}));
+  EXPECT_TRUE(failsWith(importGltf(dir / "skin.gltf"), dermis::image::MessageId::ImageFormat, {"x.png"}));
 }
 
 TEST(GltfMaterial, BadDescriptionsAreMaterialDescriptionErrors) {
@@ -177,42 +177,42 @@ TEST(GltfMaterial, BadDescriptionsAreMaterialDescriptionErrors) {
     return importGltfFromMemory(simpleSkinWithMaterial({{"extras", {{"dermis", dermis}}}}).bytes(),
                                 "bad.gltf");
   };
-  EXPECT_TRUE(failsWith(withExtras({{"specularmap", "x.png"}}), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(withExtras({{"specularmap", "x.png"}}), import::MessageId::MaterialDescription,
                         {"unknown key \"specularmap\"", "material 0"}));
-  EXPECT_TRUE(failsWith(withExtras({{"specularExponent", "forty"}}), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(withExtras({{"specularExponent", "forty"}}), import::MessageId::MaterialDescription,
                         {"specularExponent", "not a number"}));
-  EXPECT_TRUE(failsWith(withExtras({{"specularExponent", 0}}), MessageId::MaterialDescription, {"positive"}));
-  EXPECT_TRUE(failsWith(withExtras({{"baseColorFactor", {1, 1}}}), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(withExtras({{"specularExponent", 0}}), import::MessageId::MaterialDescription, {"positive"}));
+  EXPECT_TRUE(failsWith(withExtras({{"baseColorFactor", {1, 1}}}), import::MessageId::MaterialDescription,
                         {"baseColorFactor"}));
   // In memory there is no directory for a relative path to resolve against.
-  EXPECT_TRUE(failsWith(withExtras({{"normalMap", "n.png"}}), MessageId::MaterialDescription, {"in-memory"}));
-  EXPECT_TRUE(failsWith(withExtras(nlohmann::json::array({1, 2})), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(withExtras({{"normalMap", "n.png"}}), import::MessageId::MaterialDescription, {"in-memory"}));
+  EXPECT_TRUE(failsWith(withExtras(nlohmann::json::array({1, 2})), import::MessageId::MaterialDescription,
                         {"not a JSON object"}));
 
   ImportOptions options;
   options.materialSidecar = "/nonexistent/skin.dermis.json";
-  EXPECT_TRUE(failsWith(importGltf(assetPath(kSimpleSkin), options), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(importGltf(assetPath(kSimpleSkin), options), import::MessageId::MaterialDescription,
                         {"/nonexistent/skin.dermis.json"}));
   const std::filesystem::path dir = scratchDir("bad-sidecar");
   writeFile(dir / "skin.json", "{\"normalMap\": ");
   options.materialSidecar = dir / "skin.json";
-  EXPECT_TRUE(failsWith(importGltf(assetPath(kSimpleSkin), options), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(importGltf(assetPath(kSimpleSkin), options), import::MessageId::MaterialDescription,
                         {"malformed JSON"}));
 }
 
 TEST(GltfMaterial, TextureReferencesAreChecked) {
   DERMIS_REQUIRE_ASSET(kSimpleSkin);
   const GltfEdit noTexture = simpleSkinWithMaterial({{"normalTexture", {{"index", 3}}}});
-  EXPECT_TRUE(failsWith(importGltfFromMemory(noTexture.bytes(), "t.gltf"), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(importGltfFromMemory(noTexture.bytes(), "t.gltf"), import::MessageId::MaterialDescription,
                         {"normalTexture", "texture 3"}));
   GltfEdit noImage = simpleSkinWithMaterial({{"normalTexture", {{"index", 0}}}});
   noImage.json["textures"] = nlohmann::json::array({{{"source", 5}}});
-  EXPECT_TRUE(failsWith(importGltfFromMemory(noImage.bytes(), "t.gltf"), MessageId::MaterialDescription,
+  EXPECT_TRUE(failsWith(importGltfFromMemory(noImage.bytes(), "t.gltf"), import::MessageId::MaterialDescription,
                         {"image 5"}));
   GltfEdit external = simpleSkinWithMaterial({{"normalTexture", {{"index", 0}}}});
   external.json["textures"] = nlohmann::json::array({{{"source", 0}}});
   external.json["images"] = nlohmann::json::array({{{"uri", "normals.png"}}});
-  EXPECT_TRUE(failsWith(importGltfFromMemory(external.bytes(), "t.gltf"), MessageId::ImageRead,
+  EXPECT_TRUE(failsWith(importGltfFromMemory(external.bytes(), "t.gltf"), dermis::image::MessageId::ImageRead,
                         {"normals.png", "in-memory"}));
 }
 

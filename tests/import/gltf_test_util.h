@@ -143,9 +143,10 @@ inline std::vector<std::byte> makeGlb(std::string json, std::vector<uint8_t> bin
   return bytes;
 }
 
-// The result is an error with `id` whose message contains every one of `fragments`.
-template <class T>
-::testing::AssertionResult failsWith(const Result<T>& result, MessageId id,
+// The result is an error with `id` (the import library's, or the core's for skeleton and mesh faults) whose
+// message contains every one of `fragments`.
+template <class T, MessageIdEnum Id>
+::testing::AssertionResult failsWith(const Result<T>& result, Id id,
                                      std::initializer_list<const char*> fragments) {
   if (result.ok())
     return ::testing::AssertionFailure() << "expected " << messageIdName(id) << ", but it succeeded";

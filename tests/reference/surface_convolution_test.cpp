@@ -35,14 +35,14 @@ TEST(SurfaceSamples, RejectsBadScaleAndSpacing) {
   for (double bad : {0.0, -1.0, std::nan("")}) {
     auto a = sampleSurface(plane, glm::dmat4(1.0), bad, 0.1);
     ASSERT_FALSE(a.ok());
-    EXPECT_EQ(a.error().id, uint32_t(MessageId::ReferenceSettings));
+    EXPECT_EQ(a.error().id, uint32_t(reference::MessageId::ReferenceSettings));
     auto b = sampleSurface(plane, glm::dmat4(1.0), 1.0, bad);
     ASSERT_FALSE(b.ok());
-    EXPECT_EQ(b.error().id, uint32_t(MessageId::ReferenceSettings));
+    EXPECT_EQ(b.error().id, uint32_t(reference::MessageId::ReferenceSettings));
   }
   auto tooDense = sampleSurface(plane, glm::dmat4(1.0), 1000.0, 1e-3);
   ASSERT_FALSE(tooDense.ok());
-  EXPECT_EQ(tooDense.error().id, uint32_t(MessageId::ReferenceSettings));
+  EXPECT_EQ(tooDense.error().id, uint32_t(reference::MessageId::ReferenceSettings));
 }
 
 // Constant irradiance E on a plane far larger than the cut-off: M = E x the energy within the cut-off, at
@@ -178,16 +178,16 @@ TEST(SurfaceConvolution, RejectsBadInputs) {
   const std::vector<glm::dvec3> e(samples.size(), glm::dvec3(1.0));
   auto badFraction = SurfaceConvolution::create(DiffusionProfile::sixGaussianSkin(), samples, e, 0.2, 1.0);
   ASSERT_FALSE(badFraction.ok());
-  EXPECT_EQ(badFraction.error().id, uint32_t(MessageId::ReferenceSettings));
+  EXPECT_EQ(badFraction.error().id, uint32_t(reference::MessageId::ReferenceSettings));
   auto badCount = SurfaceConvolution::create(DiffusionProfile::sixGaussianSkin(), samples,
                                              std::span(e).first(e.size() - 1), 0.2);
   ASSERT_FALSE(badCount.ok());
-  EXPECT_EQ(badCount.error().id, uint32_t(MessageId::ReferenceSettings));
+  EXPECT_EQ(badCount.error().id, uint32_t(reference::MessageId::ReferenceSettings));
   DiffusionProfile broken = DiffusionProfile::sixGaussianSkin();
   broken.gaussians[0].weight.x += 0.1;
   auto badProfile = SurfaceConvolution::create(broken, samples, e, 0.2);
   ASSERT_FALSE(badProfile.ok());
-  EXPECT_EQ(badProfile.error().id, uint32_t(MessageId::ProfileInvalid));
+  EXPECT_EQ(badProfile.error().id, uint32_t(dermis::MessageId::ProfileInvalid));
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
+#include "dermis/foundation/result.h"
 #include "dermis/integrations/egl_context.h"
-#include "dermis/result.h"
 #include "dermis/rhi/log.h"
 
 namespace dermis::test {

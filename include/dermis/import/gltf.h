@@ -36,8 +36,9 @@
 #include "dermis/animation.h"
 #include "dermis/import/material.h"
 #include "dermis/mesh.h"
-#include "dermis/result.h"
-#include "dermis/rhi/log.h"
+#include "dermis/foundation/log.h"
+#include "dermis/foundation/result.h"
+#include "dermis/import/message_id.h"
 #include "dermis/skeleton.h"
 
 namespace dermis::import {
@@ -47,7 +48,7 @@ struct ImportOptions {
       false;  // v -> 1 - v, for assets stored with a bottom-left UV origin (the Lee Perry-Smith head)
   int meshIndex = -1;                     // -1: the first mesh a skinned node uses, else the first mesh
   bool loadTextures = true;               // false: MaterialTexture::source is filled, images are not decoded
-  rhi::LogCallback log;                   // receives every warning (empty: stderr)
+  LogCallback log;                        // receives every warning (empty: stderr)
   std::filesystem::path materialSidecar;  // empty: "<asset stem>.dermis.json" next to the asset, if it exists
 };
 

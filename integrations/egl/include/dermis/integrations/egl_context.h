@@ -5,7 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
+#include "dermis/integrations/egl_message_id.h"
 #include "dermis/rhi/device.h"
 
 namespace dermis::egl {

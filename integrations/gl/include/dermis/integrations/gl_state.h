@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
+#include "dermis/integrations/gl_host_message_id.h"
 #include "dermis/rhi/gl/gl_device.h"
 
 namespace dermis::gl {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dermis/integrations/glfw_window.h"
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
 
 namespace dermis::glfw {
 

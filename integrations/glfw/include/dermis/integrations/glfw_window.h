@@ -7,7 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
+#include "dermis/integrations/glfw_message_id.h"
 #include "dermis/rhi/device.h"
 
 struct GLFWwindow;

@@ -21,7 +21,7 @@
 #include <functional>
 #include <span>
 
-#include "dermis/result.h"
+#include "dermis/foundation/result.h"
 #include "dermis/rhi/vulkan/vulkan_device.h"
 
 namespace dermis::vulkan_host {
