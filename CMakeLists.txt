@@ -26,11 +26,17 @@ include(DermisWarnings)
 include(DermisDependencies)
 include(DermisShaders)
 
+add_subdirectory(foundation)
 add_subdirectory(rhi)
 add_subdirectory(shaders)
 add_subdirectory(src)
+add_subdirectory(toolkit)
 add_subdirectory(integrations)
 
+# The CPU reference and the per-pass oracles: tools for the examples and tests, never installed.
+if(DERMIS_BUILD_EXAMPLES OR DERMIS_BUILD_TESTS)
+  add_subdirectory(tools/reference)
+endif()
 if(DERMIS_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -1,9 +1,9 @@
-# The plugin. dermis::dermis is the core (meshes, subdivision, skinning, the passes); it takes geometry and
+# The plugin. dermis::dermis is the runtime (meshes, subdivision, skinning, the passes); it takes geometry and
 # pixels from the host through plain C++ descriptions. dermis::image (OpenImageIO) and dermis::import
-# (tinygltf) are separate so an engine with its own asset pipeline can leave them out.
+# (tinygltf) are separate so an engine with its own asset pipeline can leave them out; demo content and
+# readback are in dermis::toolkit (toolkit/), the CPU reference in dermis::reference (tools/reference/).
 add_library(dermis STATIC
   core/character_geometry.cpp
-  core/default_scene.cpp
   core/blur_kernel.cpp
   core/character_blur.cpp
   core/diffusion_profile.cpp
@@ -14,16 +14,14 @@ add_library(dermis STATIC
   core/gpu_types.cpp
   core/lights.cpp
   core/mesh.cpp
-  core/readback.cpp
   core/renderer.cpp
-  core/result.cpp
+  core/message_id.cpp
   core/shader_cache.cpp
   passes/compute_pass.cpp
   passes/refine_pass.cpp
   passes/skinning_pass.cpp
   passes/texture_light_pass.cpp
   core/gpu_material.cpp
-  core/procedural_textures.cpp
   passes/final_pass.cpp
   core/poisson_disc.cpp
   passes/dilation_pass.cpp
@@ -36,8 +34,7 @@ add_library(dermis::dermis ALIAS dermis)
 target_include_directories(dermis
   PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(dermis PUBLIC dermis::rhi glm::glm PRIVATE dermis::shaders)
-target_compile_definitions(dermis PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(dermis PUBLIC dermis::foundation dermis::rhi glm::glm PRIVATE dermis::shaders)
 dermis_set_warnings(dermis)
 
 # The CPU skeleton, animation and skinning: core code whatever DERMIS_WITH_IMPORT says, since the frame uses
@@ -45,7 +42,6 @@ dermis_set_warnings(dermis)
 target_sources(dermis PRIVATE core/skeleton/animation.cpp core/skeleton/pose.cpp core/skeleton/skinning.cpp)
 
 add_subdirectory(subdiv)
-add_subdirectory(reference)
 if(DERMIS_WITH_IMPORT)
   add_subdirectory(image)
   add_subdirectory(import)

@@ -2,6 +2,6 @@
 # table, not dermis::egl), draws its own scene and composites Dermis's skin into it. It writes a PNG through
 # dermis::image, so it needs the import build.
 add_executable(dermis-foreign-gl main.cpp host_scene.cpp)
-target_link_libraries(dermis-foreign-gl PRIVATE dermis::dermis dermis::gl_host dermis::image dermis::glad
+target_link_libraries(dermis-foreign-gl PRIVATE dermis::toolkit dermis::gl_host dermis::image dermis::glad
                                                 OpenGL::EGL)
 dermis_set_warnings(dermis-foreign-gl)

@@ -34,5 +34,5 @@ endif()
 # one calls the loader's exported functions (libvulkan, linked through dermis::vulkan_host).
 target_include_directories(dermis-view SYSTEM PRIVATE "${DERMIS_IMGUI_INCLUDEDIR}/backends")
 target_link_libraries(dermis-view PRIVATE dermis_example_cli
-  dermis::glfw dermis::import dermis::image dermis::glad dermis::shaders PkgConfig::DERMIS_IMGUI ${CMAKE_DL_LIBS})
+  dermis::glfw dermis::toolkit dermis::import dermis::image dermis::glad dermis::shaders PkgConfig::DERMIS_IMGUI ${CMAKE_DL_LIBS})
 dermis_set_warnings(dermis-view)

@@ -20,4 +20,4 @@ target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl
 # and host state does not leak into the rendering (dermis::gl_host's state snapshot and imported targets).
 dermis_add_test(dermis_gl_host_tests LABEL gl
   SOURCES host_state_test.cpp
-  LIBRARIES dermis::gl_host dermis::egl dermis::glad)
+  LIBRARIES dermis::gl_host dermis::egl dermis::glad dermis::toolkit)

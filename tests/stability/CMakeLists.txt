@@ -2,7 +2,7 @@
 # Device-backed cases are parameterised by backend through stability_device.h: "gl" and "vulkan".
 add_library(dermis_stability_support STATIC stability_checks.cpp stability_device.cpp stability_frame.cpp)
 target_link_libraries(dermis_stability_support
-  PUBLIC dermis::dermis dermis::shaders dermis::egl dermis::rhi_gl dermis_test_support dermis_checked_gl_device)
+  PUBLIC dermis::toolkit dermis::shaders dermis::egl dermis::rhi_gl dermis_test_support dermis_checked_gl_device)
 if(DERMIS_WITH_VULKAN)
   target_link_libraries(dermis_stability_support PUBLIC dermis::rhi_vulkan)
 endif()

@@ -17,12 +17,12 @@ dermis_add_test(dermis_vulkan_tests LABEL vulkan
 # The same frames through GL (llvmpipe) and Vulkan (lavapipe): Renderer::recordFrame of the default head.
 dermis_add_test(dermis_vulkan_parity_tests LABEL vulkan
   SOURCES vulkan_test_support.cpp parity_test.cpp
-  LIBRARIES dermis::dermis dermis::rhi_vulkan dermis::egl dermis_vulkan_test_shaders)
+  LIBRARIES dermis::toolkit dermis::rhi_vulkan dermis::egl dermis_vulkan_test_shaders)
 
 # A host owning its device: Dermis records a frame into the host's command buffer (integrations/vulkan).
 dermis_add_test(dermis_vulkan_host_tests LABEL vulkan
   SOURCES vulkan_test_support.cpp host_test.cpp
-  LIBRARIES dermis::vulkan_host dermis_vulkan_test_shaders)
+  LIBRARIES dermis::vulkan_host dermis::toolkit dermis_vulkan_test_shaders)
 
 # The foreign Vulkan host example runs with validation (any message fails it) and writes its PNG.
 if(TARGET dermis-foreign-vulkan)

@@ -1,7 +1,7 @@
 // The default head's procedural material. Features are placed in the cage's own coordinates (angle around the
 // head, ring from the crown) recovered from each texel's uv, so they land where default_scene.cpp puts nose,
 // lips, brows and ears.
-#include "core/procedural_textures.h"
+#include "procedural_textures.h"
 
 #include <algorithm>
 #include <cmath>
