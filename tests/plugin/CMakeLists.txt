@@ -1,17 +1,14 @@
-# Plugin tests: the passes against CPU references (gl) and the recorded streams on the mock RHI (unit).
-add_library(dermis_test_reference STATIC texture_light_reference.cpp)
-target_link_libraries(dermis_test_reference PUBLIC dermis::dermis)
-dermis_set_warnings(dermis_test_reference)
-
+# Plugin tests: the passes against CPU references (gl; the oracles are in dermis::reference, tools/reference)
+# and the recorded streams on the mock RHI (unit).
 dermis_add_test(dermis_plugin_gl_tests LABEL gl
   SOURCES texture_light_gl_test.cpp
-  LIBRARIES dermis_test_reference dermis::egl)
+  LIBRARIES dermis::reference dermis::egl)
 
 if(DERMIS_WITH_IMPORT)
   # GPU skinning and refinement against the CPU reference on the shared Khronos samples. Uses internal headers.
   dermis_add_test(dermis_skin_refine_gl_tests LABEL gl
     SOURCES skin_refine_gl_test.cpp
-    LIBRARIES dermis::dermis dermis::import dermis::egl dermis::shaders
+    LIBRARIES dermis::toolkit dermis::import dermis::egl dermis::shaders
     ONE_PROCESS)
   target_include_directories(dermis_skin_refine_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 endif()
@@ -19,35 +16,32 @@ endif()
 # The final camera pass against its CPU reference, and golden images of whole frames. Both use dermis::image (BC5
 # encoding, PNG files), so they need the import build and run as one process each.
 if(TARGET dermis::import)
-  add_library(dermis_final_reference STATIC final_reference.cpp)
-  target_link_libraries(dermis_final_reference PUBLIC dermis::dermis)
-  dermis_set_warnings(dermis_final_reference)
-
   dermis_add_test(dermis_final_pass_gl_tests LABEL gl
     SOURCES final_pass_gl_test.cpp
-    LIBRARIES dermis_final_reference dermis::egl dermis::image
+    LIBRARIES dermis::reference dermis::egl dermis::image
     ONE_PROCESS)
   target_include_directories(dermis_final_pass_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
   dermis_add_test(dermis_material_gl_tests LABEL gl
     SOURCES gpu_material_gl_test.cpp
-    LIBRARIES dermis_final_reference dermis::egl dermis::import dermis::image
+    LIBRARIES dermis::reference dermis::egl dermis::import dermis::image
     ONE_PROCESS)
   target_include_directories(dermis_material_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
   # Regenerate the committed images with: env DERMIS_UPDATE_GOLDEN=1 <build>/tests/plugin/dermis_golden_gl_tests
   dermis_add_test(dermis_golden_gl_tests LABEL gl
     SOURCES golden_gl_test.cpp
-    LIBRARIES dermis_final_reference dermis::egl dermis::image dermis::import
+    LIBRARIES dermis::reference dermis::egl dermis::image dermis::import
     ONE_PROCESS)
   target_include_directories(dermis_golden_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
   target_compile_definitions(dermis_golden_gl_tests PRIVATE DERMIS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 endif()
 
-# Dilation and Poisson-disc blur passes against their CPU references. They use the passes' classes directly.
-add_library(dermis_blur_test_support STATIC blur_reference.cpp gaussian_blur_reference.cpp light_texture_support.cpp)
-target_include_directories(dermis_blur_test_support PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(dermis_blur_test_support PUBLIC dermis::dermis dermis::egl dermis_checked_gl_device)
+# Dilation and blur passes against their CPU references: a GoogleTest fixture running the passes' classes
+# directly on a checked GL device.
+add_library(dermis_blur_test_support STATIC light_texture_support.cpp)
+target_include_directories(dermis_blur_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dermis_blur_test_support PUBLIC dermis::reference dermis::egl dermis_checked_gl_device)
 dermis_set_warnings(dermis_blur_test_support)
 
 dermis_add_test(dermis_dilation_gl_tests LABEL gl
@@ -60,32 +54,32 @@ dermis_add_test(dermis_blur_gl_tests LABEL gl
 # Shadows (ShadowPass, shadow_fit) and the texture-space lighting pass's features. Uses internal headers.
 dermis_add_test(dermis_shadow_gl_tests LABEL gl
   SOURCES shadow_gl_test.cpp
-  LIBRARIES dermis_test_reference dermis::egl)
+  LIBRARIES dermis::reference dermis::egl)
 target_include_directories(dermis_shadow_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 dermis_add_test(dermis_texture_light_features_gl_tests LABEL gl
   SOURCES texture_light_features_gl_test.cpp
-  LIBRARIES dermis_test_reference dermis::egl)
+  LIBRARIES dermis::reference dermis::egl)
 target_include_directories(dermis_texture_light_features_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # The final pass's recorded stream on the mock RHI (no GPU).
 dermis_add_test(dermis_final_pass_mock_tests LABEL unit
   SOURCES final_pass_mock_test.cpp
-  LIBRARIES dermis::dermis dermis::rhi_mock)
+  LIBRARIES dermis::toolkit dermis::rhi_mock)
 target_include_directories(dermis_final_pass_mock_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # Renderer::recordFrame's whole stream on the mock RHI (no GPU).
 dermis_add_test(dermis_renderer_frame_mock_tests LABEL unit
   SOURCES renderer_frame_mock_test.cpp
-  LIBRARIES dermis::dermis dermis::rhi_mock)
+  LIBRARIES dermis::toolkit dermis::rhi_mock)
 
 dermis_add_test(dermis_diffusion_profile_tests LABEL unit
   SOURCES diffusion_profile_test.cpp
-  LIBRARIES dermis::dermis)
+  LIBRARIES dermis::toolkit)
 
 # The blur kernels' sizes from diffusion profiles and the stretch map's CPU side. Uses internal headers.
 dermis_add_test(dermis_blur_kernel_tests LABEL unit
   SOURCES blur_kernel_test.cpp
-  LIBRARIES dermis::dermis)
+  LIBRARIES dermis::toolkit)
 target_include_directories(dermis_blur_kernel_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # The separable Gaussian kernels and the stretch map on OpenGL against their CPU references.
@@ -95,17 +89,17 @@ dermis_add_test(dermis_gaussian_blur_gl_tests LABEL gl
 # The frame plan: what each scene leaves out, reuse across frames, shared and coverage-sized resources (no GPU).
 dermis_add_test(dermis_frame_plan_mock_tests LABEL unit
   SOURCES frame_plan_mock_test.cpp
-  LIBRARIES dermis::dermis dermis::rhi_mock)
+  LIBRARIES dermis::toolkit dermis::rhi_mock)
 
 # The final pass's direct lighting (no blur, no light texture) against the texture-space path it replaces.
 dermis_add_test(dermis_direct_lighting_gl_tests LABEL gl
   SOURCES direct_lighting_gl_test.cpp
-  LIBRARIES dermis::dermis dermis::egl dermis_test_support)
+  LIBRARIES dermis::toolkit dermis::egl dermis_test_support)
 # Allocation failure and device loss on the mock RHI: errors from the call that met them, nothing leaked.
 dermis_add_test(dermis_device_faults_mock_tests LABEL unit
   SOURCES device_faults_mock_test.cpp
-  LIBRARIES dermis::dermis dermis::rhi_mock)
+  LIBRARIES dermis::toolkit dermis::rhi_mock)
 # The same on the GL backend (llvmpipe), with GL_OUT_OF_MEMORY and context resets injected through the loader.
 dermis_add_test(dermis_device_faults_gl_tests LABEL gl
   SOURCES device_faults_gl_test.cpp
-  LIBRARIES dermis::dermis dermis::rhi_gl dermis::egl dermis::glad)
+  LIBRARIES dermis::toolkit dermis::rhi_gl dermis::egl dermis::glad)

@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "dermis/reference/reference_light.h"
+#include "dermis/reference/message_id.h"
 #include "dermis/result.h"
 
 namespace dermis::reference {

@@ -7,7 +7,7 @@
 #include "dermis/reference/surface_convolution.h"
 #include "dermis/reference/surface_samples.h"
 #include "dermis/reference/triangle_bvh.h"
-#include "reference/parallel_for.h"
+#include "parallel_for.h"
 
 namespace dermis::reference {
 namespace {

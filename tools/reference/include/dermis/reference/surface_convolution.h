@@ -27,6 +27,7 @@
 
 #include "dermis/diffusion_profile.h"
 #include "dermis/reference/surface_samples.h"
+#include "dermis/reference/message_id.h"
 #include "dermis/result.h"
 
 namespace dermis::reference {

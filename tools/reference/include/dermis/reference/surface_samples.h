@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "dermis/mesh.h"
+#include "dermis/reference/message_id.h"
 #include "dermis/result.h"
 
 namespace dermis::reference {
@@ -27,7 +28,7 @@ struct SurfaceSamples {
 inline constexpr size_t kMaxSurfaceSamples = size_t(64) << 20;
 
 // `mesh` in model space, placed by `modelToWorld`, world units times `millimetresPerUnit` give millimetres.
-// Fails with MessageId::ReferenceSettings for a non-positive or non-finite scale or spacing, or when the
+// Fails with reference::MessageId::ReferenceSettings for a non-positive or non-finite scale or spacing, or when the
 // surface would need more than kMaxSurfaceSamples samples, and with the mesh's validate() error.
 Result<SurfaceSamples> sampleSurface(const RenderMesh& mesh, const glm::dmat4& modelToWorld,
                                      double millimetresPerUnit, double spacingMm);
