@@ -1,6 +1,7 @@
 // Renders Dermis's default head into a small frame on a headless GL device (and on a Vulkan device where the
 // package has the Vulkan backend) and checks that the skin is in the middle and the clear colour in a corner;
-// also that the host-includable GLSL tree is where the package says.
+// also that the host-includable GLSL tree is where the package says, and that host code naming glm's colour
+// and texture-coordinate members builds and works next to Dermis's headers (host_swizzles.cpp).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "dermis/readback.h"
 #include "dermis/renderer.h"
 #include "dermis/rhi/owned.h"
+#include "host_swizzles.h"
 #ifdef DERMIS_CONSUMER_VULKAN
 #include "dermis/rhi/vulkan/vulkan_device.h"
 #endif
@@ -86,6 +88,10 @@ int check(const char* backend, rhi::Device& device) {
 }  // namespace
 
 int main() {
+  if (!consumer::hostSwizzlesWork()) {
+    std::fputs("dermis_consumer: error: glm's .r/.g/.b/.a or .s/.t members read back wrong\n", stderr);
+    return 1;
+  }
   {
     Result<egl::HeadlessGl> gl = egl::createHeadlessGlDevice();
     if (!gl.ok()) {
