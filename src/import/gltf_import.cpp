@@ -100,8 +100,7 @@ void report(const Warnings& warnings, const std::string& name, const ImportOptio
             ImportedCharacter& character) {
   for (const Warning& warning : warnings) {
     character.warnings.push_back(name + ": " + warning.text);
-    const LogMessage message{LogLevel::Warning, warning.id, warning.idName,
-                                  character.warnings.back()};
+    const LogMessage message{LogLevel::Warning, warning.id, warning.idName, character.warnings.back()};
     if (options.log)
       options.log(message);
     else

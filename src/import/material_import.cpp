@@ -135,7 +135,8 @@ Result<MaterialTexture> resolve(const Document& document, const TextureRef& ref,
   if (!source.loadTextures) return texture;
   if (image.image.empty()) {
     if (!external)
-      return importError(dermis::image::MessageId::ImageRead, "image " + std::to_string(ref.image) + " has no data");
+      return importError(dermis::image::MessageId::ImageRead,
+                         "image " + std::to_string(ref.image) + " has no data");
     // tinygltf only warns about an external image it cannot read; loading the file reports it properly.
     DERMIS_ASSIGN_OR_RETURN(texture.image, loadTextureFile(file, role));
     return texture;

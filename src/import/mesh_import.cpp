@@ -72,7 +72,8 @@ Status readSkinAttributes(const tinygltf::Model& model, const tinygltf::Primitiv
   const int jointsAccessor = attributeAccessor(gltf, "JOINTS_0");
   const int weightsAccessor = attributeAccessor(gltf, "WEIGHTS_0");
   if (jointsAccessor < 0 || weightsAccessor < 0)
-    return importError(dermis::MessageId::GltfSkin, where + " lacks JOINTS_0 or WEIGHTS_0, but its node has a skin");
+    return importError(dermis::MessageId::GltfSkin,
+                       where + " lacks JOINTS_0 or WEIGHTS_0, but its node has a skin");
   const size_t n = out.positions.size();
   DERMIS_ASSIGN_OR_RETURN(
       out.weights, readAttribute<glm::vec4>(model, weightsAccessor,
@@ -213,8 +214,8 @@ Result<MeshSoup> importMesh(const tinygltf::Model& model, int meshIndex, const M
   for (const Primitive& p : primitives) vertexTotal += p.positions.size();
   if (vertexTotal >= (size_t(1) << 31))
     return importError(dermis::MessageId::MeshTooLarge, "mesh " + std::to_string(meshIndex) + " has " +
-                                                    std::to_string(vertexTotal) +
-                                                    " vertices, more than 2^31");
+                                                            std::to_string(vertexTotal) +
+                                                            " vertices, more than 2^31");
   for (size_t p = 0; p < primitives.size(); ++p) {
     Primitive& primitive = primitives[p];
     const auto offset = uint32_t(soup.positions.size());

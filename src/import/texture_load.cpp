@@ -21,9 +21,9 @@ Result<image::Image> shape(image::Image image, TextureRole role, std::string_vie
     case TextureRole::Normal:
       // xyz in RGB; a two-channel file is grey + alpha, not a normal map.
       if (image.channels < 3)
-        return importError(dermis::image::MessageId::ImageFormat, "normal map '" + std::string(name) + "' has " +
-                                                       std::to_string(image.channels) +
-                                                       " channels; a tangent-space normal map needs RGB");
+        return importError(dermis::image::MessageId::ImageFormat,
+                           "normal map '" + std::string(name) + "' has " + std::to_string(image.channels) +
+                               " channels; a tangent-space normal map needs RGB");
       image.srgb = false;
       return image;
     case TextureRole::Specular:
@@ -47,7 +47,8 @@ Result<image::Image> shape(image::Image image, TextureRole role, std::string_vie
 Result<image::Image> loadTextureFile(const std::filesystem::path& path, TextureRole role) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    return importError(dermis::image::MessageId::ImageRead, "image file '" + path.string() + "' not found", ErrorCode::Io);
+    return importError(dermis::image::MessageId::ImageRead, "image file '" + path.string() + "' not found",
+                       ErrorCode::Io);
   DERMIS_ASSIGN_OR_RETURN(image::Image image, image::readImage(path));
   return shape(std::move(image), role, path.string());
 }

@@ -8,7 +8,8 @@ namespace {
 constexpr double kSumTolerance = 1e-3;
 
 Error weightError(const std::string& where, size_t vertex, const std::string& problem) {
-  return importError(dermis::MessageId::MeshBadWeights, where + ": vertex " + std::to_string(vertex) + " " + problem);
+  return importError(dermis::MessageId::MeshBadWeights,
+                     where + ": vertex " + std::to_string(vertex) + " " + problem);
 }
 
 }  // namespace
@@ -49,10 +50,11 @@ Status checkJoints(std::vector<glm::uvec4>& joints, const std::vector<glm::vec4>
     for (int i = 0; i < 4; ++i) {
       if (joints[v][i] < jointCount) continue;
       if (weights[v][i] != 0.0f)
-        return importError(dermis::MessageId::GltfSkin, where + ": vertex " + std::to_string(v) + " names joint " +
-                                                    std::to_string(joints[v][i]) + " with weight " +
-                                                    std::to_string(weights[v][i]) + ", but the skin has " +
-                                                    std::to_string(jointCount) + " joints");
+        return importError(dermis::MessageId::GltfSkin, where + ": vertex " + std::to_string(v) +
+                                                            " names joint " + std::to_string(joints[v][i]) +
+                                                            " with weight " + std::to_string(weights[v][i]) +
+                                                            ", but the skin has " +
+                                                            std::to_string(jointCount) + " joints");
       joints[v][i] = 0;
     }
   }

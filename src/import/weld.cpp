@@ -98,7 +98,8 @@ Result<ControlMesh> weld(const MeshSoup& soup, Warnings& warnings) {
     }
   }
   if (cage.faceVertexCounts.empty())
-    return importError(dermis::MessageId::MeshEmpty, "the mesh has no triangles with three distinct vertices");
+    return importError(dermis::MessageId::MeshEmpty,
+                       "the mesh has no triangles with three distinct vertices");
   if (degenerate > 0)
     warnings.push_back(
         {MessageId::GltfWarning, std::to_string(degenerate) +

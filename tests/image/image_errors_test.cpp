@@ -99,7 +99,8 @@ TEST(ImageErrors, TruncatedPngIsImageRead) {
     SCOPED_TRACE(keep);
     const Error error = expectReadFails(cutCopy("cut.png", png, keep), dermis::image::MessageId::ImageRead);
     EXPECT_NE(error.message.find("truncated"), std::string::npos) << error.message;
-    expectMemoryReadFails(std::span(png).first(keep), "cut-in-memory.png", dermis::image::MessageId::ImageRead);
+    expectMemoryReadFails(std::span(png).first(keep), "cut-in-memory.png",
+                          dermis::image::MessageId::ImageRead);
   }
 }
 
@@ -129,12 +130,14 @@ TEST(ImageErrors, DamagedPngImageDataIsImageRead) {
   std::vector<uint8_t> rows = test::scanlines8(32, 16, 3, value);
 
   std::vector<uint8_t> short_rows(rows.begin(), rows.begin() + std::ptrdiff_t(rows.size() / 2));
-  Error error = expectMemoryReadFails(test::framePng(layout, short_rows), "short.png", dermis::image::MessageId::ImageRead);
+  Error error = expectMemoryReadFails(test::framePng(layout, short_rows), "short.png",
+                                      dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("ends before the last scanline"), std::string::npos) << error.message;
 
   std::vector<uint8_t> badFilter = rows;
   badFilter[(1 + 32 * 3) * 5] = 9;  // the filter byte of row 5
-  error = expectMemoryReadFails(test::framePng(layout, badFilter), "filter.png", dermis::image::MessageId::ImageRead);
+  error = expectMemoryReadFails(test::framePng(layout, badFilter), "filter.png",
+                                dermis::image::MessageId::ImageRead);
   EXPECT_NE(error.message.find("filter"), std::string::npos) << error.message;
 
   // Garbage for a deflate stream, with a correct CRC.
@@ -172,8 +175,8 @@ TEST(ImageErrors, InvalidPngPaletteIsImageFormat) {
                         {"twice.png", twice, "second PLTE chunk"}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const Error error =
-        expectMemoryReadFails(test::framePng(paletted, rows, c.chunks), c.name, dermis::image::MessageId::ImageFormat);
+    const Error error = expectMemoryReadFails(test::framePng(paletted, rows, c.chunks), c.name,
+                                              dermis::image::MessageId::ImageFormat);
     EXPECT_NE(error.message.find(c.mention), std::string::npos) << error.message;
   }
   // The same sizes are fine as a suggested palette of an RGB image, which libpng only warns about quietly.
@@ -223,7 +226,8 @@ TEST(ImageErrors, TruncatedJpegAndExrAreImageRead) {
     SCOPED_TRACE(name);
     const auto bytes = writtenFile(name);
     const std::string cutName = std::string("cut-") + name;
-    const Error error = expectReadFails(cutCopy(cutName, bytes, bytes.size() / 2), dermis::image::MessageId::ImageRead);
+    const Error error =
+        expectReadFails(cutCopy(cutName, bytes, bytes.size() / 2), dermis::image::MessageId::ImageRead);
     EXPECT_NE(error.message.find("truncated or damaged"), std::string::npos) << error.message;
   }
 }
@@ -244,8 +248,9 @@ TEST(ImageErrors, ExrAttributeLargerThanTheFileIsImageReadBeforeAnyAllocation) {
   std::memcpy(bytes.data() + sizeAt, &huge, 4);
   const auto path = scratchPath("attribute-huge.exr");
   test::writeBytes(path, bytes);
-  for (const Error& error : {expectReadFails(path, dermis::image::MessageId::ImageRead),
-                             expectMemoryReadFails(bytes, "attribute-huge.exr", dermis::image::MessageId::ImageRead)})
+  for (const Error& error :
+       {expectReadFails(path, dermis::image::MessageId::ImageRead),
+        expectMemoryReadFails(bytes, "attribute-huge.exr", dermis::image::MessageId::ImageRead)})
     EXPECT_NE(error.message.find("declares 2147483647 bytes"), std::string::npos) << error.message;
 }
 

@@ -91,13 +91,15 @@ TEST(ImageFormat, TgaIsChosenByItsHeaderOrExtension) {
   odd[1] = std::byte{7};
   Result<Image> refused = readBothWays(odd, "odd.tga");
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().id, uint32_t(dermis::image::MessageId::ImageFormat)) << refused.error().describe();
+  EXPECT_EQ(refused.error().id, uint32_t(dermis::image::MessageId::ImageFormat))
+      << refused.error().describe();
   EXPECT_NE(refused.error().message.find("not readable as TGA (chosen by the extension '.tga'"),
             std::string::npos)
       << refused.error().message;
   Result<Image> unknown = readBothWays(odd, "odd.bin");
   ASSERT_FALSE(unknown.ok());
-  EXPECT_EQ(unknown.error().id, uint32_t(dermis::image::MessageId::ImageFormat)) << unknown.error().describe();
+  EXPECT_EQ(unknown.error().id, uint32_t(dermis::image::MessageId::ImageFormat))
+      << unknown.error().describe();
   EXPECT_NE(unknown.error().message.find("'.bin'"), std::string::npos) << unknown.error().message;
 }
 
@@ -181,7 +183,8 @@ TEST(ImageFormat, HeaderExtentsTheDataCannotHoldAreRefusedBeforeAnyAllocation) {
                             0x00, 0xff, 0xf6, 0x00, 0x50, 0xc8, 0x50, 0x50, 0xc8, 0xa0, 0x50, 0xc8});
   Result<Image> truncated = readBothWays(tga, "fuzz.tga");
   ASSERT_FALSE(truncated.ok());
-  EXPECT_EQ(truncated.error().id, uint32_t(dermis::image::MessageId::ImageRead)) << truncated.error().describe();
+  EXPECT_EQ(truncated.error().id, uint32_t(dermis::image::MessageId::ImageRead))
+      << truncated.error().describe();
   EXPECT_NE(truncated.error().message.find("declares 104647174 pixels"), std::string::npos)
       << truncated.error().message;
 

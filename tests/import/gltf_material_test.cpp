@@ -158,8 +158,8 @@ TEST(GltfMaterial, MissingImageFileNamesTheFile) {
   const GltfEdit edit =
       simpleSkinWithMaterial({{"extras", {{"dermis", {{"normalMap", "missing-normals.png"}}}}}});
   writeFile(dir / "skin.gltf", edit.text());
-  EXPECT_TRUE(
-      failsWith(importGltf(dir / "skin.gltf"), dermis::image::MessageId::ImageRead, {"missing-normals.png", "normal map"}));
+  EXPECT_TRUE(failsWith(importGltf(dir / "skin.gltf"), dermis::image::MessageId::ImageRead,
+                        {"missing-normals.png", "normal map"}));
 }
 
 TEST(GltfMaterial, ImageOfUnsupportedTypeIsAnImageFormatError) {
@@ -181,11 +181,13 @@ TEST(GltfMaterial, BadDescriptionsAreMaterialDescriptionErrors) {
                         {"unknown key \"specularmap\"", "material 0"}));
   EXPECT_TRUE(failsWith(withExtras({{"specularExponent", "forty"}}), import::MessageId::MaterialDescription,
                         {"specularExponent", "not a number"}));
-  EXPECT_TRUE(failsWith(withExtras({{"specularExponent", 0}}), import::MessageId::MaterialDescription, {"positive"}));
+  EXPECT_TRUE(
+      failsWith(withExtras({{"specularExponent", 0}}), import::MessageId::MaterialDescription, {"positive"}));
   EXPECT_TRUE(failsWith(withExtras({{"baseColorFactor", {1, 1}}}), import::MessageId::MaterialDescription,
                         {"baseColorFactor"}));
   // In memory there is no directory for a relative path to resolve against.
-  EXPECT_TRUE(failsWith(withExtras({{"normalMap", "n.png"}}), import::MessageId::MaterialDescription, {"in-memory"}));
+  EXPECT_TRUE(
+      failsWith(withExtras({{"normalMap", "n.png"}}), import::MessageId::MaterialDescription, {"in-memory"}));
   EXPECT_TRUE(failsWith(withExtras(nlohmann::json::array({1, 2})), import::MessageId::MaterialDescription,
                         {"not a JSON object"}));
 
@@ -203,12 +205,12 @@ TEST(GltfMaterial, BadDescriptionsAreMaterialDescriptionErrors) {
 TEST(GltfMaterial, TextureReferencesAreChecked) {
   DERMIS_REQUIRE_ASSET(kSimpleSkin);
   const GltfEdit noTexture = simpleSkinWithMaterial({{"normalTexture", {{"index", 3}}}});
-  EXPECT_TRUE(failsWith(importGltfFromMemory(noTexture.bytes(), "t.gltf"), import::MessageId::MaterialDescription,
-                        {"normalTexture", "texture 3"}));
+  EXPECT_TRUE(failsWith(importGltfFromMemory(noTexture.bytes(), "t.gltf"),
+                        import::MessageId::MaterialDescription, {"normalTexture", "texture 3"}));
   GltfEdit noImage = simpleSkinWithMaterial({{"normalTexture", {{"index", 0}}}});
   noImage.json["textures"] = nlohmann::json::array({{{"source", 5}}});
-  EXPECT_TRUE(failsWith(importGltfFromMemory(noImage.bytes(), "t.gltf"), import::MessageId::MaterialDescription,
-                        {"image 5"}));
+  EXPECT_TRUE(failsWith(importGltfFromMemory(noImage.bytes(), "t.gltf"),
+                        import::MessageId::MaterialDescription, {"image 5"}));
   GltfEdit external = simpleSkinWithMaterial({{"normalTexture", {{"index", 0}}}});
   external.json["textures"] = nlohmann::json::array({{{"source", 0}}});
   external.json["images"] = nlohmann::json::array({{{"uri", "normals.png"}}});

@@ -34,11 +34,11 @@
 #include <glm/glm.hpp>
 
 #include "dermis/animation.h"
-#include "dermis/import/material.h"
-#include "dermis/mesh.h"
 #include "dermis/foundation/log.h"
 #include "dermis/foundation/result.h"
+#include "dermis/import/material.h"
 #include "dermis/import/message_id.h"
+#include "dermis/mesh.h"
 #include "dermis/skeleton.h"
 
 namespace dermis::import {

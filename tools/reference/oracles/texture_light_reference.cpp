@@ -7,8 +7,8 @@
 namespace dermis::test {
 namespace {
 
-// Barycentric margin below which a texel centre counts as lying on an edge, where the rasterizer's tie-breaking
-// rules (not the reference) decide coverage.
+// Barycentric margin below which a texel centre counts as lying on an edge, where the rasterizer's
+// tie-breaking rules (not the reference) decide coverage.
 constexpr double kEdgeMargin = 1e-4;
 
 glm::dvec3 safeNormalize(const glm::dvec3& v) {
@@ -18,7 +18,8 @@ glm::dvec3 safeNormalize(const glm::dvec3& v) {
 
 }  // namespace
 
-glm::dvec3 referenceIrradiance(std::span<const Light> lights, const glm::dvec3& position, const glm::dvec3& normal) {
+glm::dvec3 referenceIrradiance(std::span<const Light> lights, const glm::dvec3& position,
+                               const glm::dvec3& normal) {
   glm::dvec3 total(0.0);
   for (const Light& light : lights) {
     glm::dvec3 toLight;
@@ -37,7 +38,8 @@ glm::dvec3 referenceIrradiance(std::span<const Light> lights, const glm::dvec3& 
 }
 
 std::vector<ReferenceTexel> referenceTextureLight(const RenderMesh& mesh, const glm::mat4& modelToWorld,
-                                                  std::span<const Light> lights, uint32_t width, uint32_t height) {
+                                                  std::span<const Light> lights, uint32_t width,
+                                                  uint32_t height) {
   const std::vector<ReferenceSurface> surfaces = referenceSurfaces(mesh, modelToWorld, width, height);
   std::vector<ReferenceTexel> texels(surfaces.size());
   for (size_t i = 0; i < texels.size(); ++i) {

@@ -14,7 +14,11 @@
 
 namespace dermis::test {
 
-enum class TexelCoverage : uint8_t { Covered, Uncovered, Ambiguous /* centre within a hair of a chart edge */ };
+enum class TexelCoverage : uint8_t {
+  Covered,
+  Uncovered,
+  Ambiguous /* centre within a hair of a chart edge */
+};
 
 struct ReferenceTexel {
   TexelCoverage coverage = TexelCoverage::Uncovered;
@@ -22,11 +26,13 @@ struct ReferenceTexel {
 };
 
 // Irradiance of `lights` at a surface point, mirroring shaders/include/dermis/lights.glsl.
-glm::dvec3 referenceIrradiance(std::span<const Light> lights, const glm::dvec3& position, const glm::dvec3& normal);
+glm::dvec3 referenceIrradiance(std::span<const Light> lights, const glm::dvec3& position,
+                               const glm::dvec3& normal);
 
 // Texels are addressed row 0 first, texel (x, y) centred at uv ((x + 0.5) / width, (y + 0.5) / height).
 std::vector<ReferenceTexel> referenceTextureLight(const RenderMesh& mesh, const glm::mat4& modelToWorld,
-                                                  std::span<const Light> lights, uint32_t width, uint32_t height);
+                                                  std::span<const Light> lights, uint32_t width,
+                                                  uint32_t height);
 
 // ---- the optional features of the pass (TextureLightPass::Features) ----
 

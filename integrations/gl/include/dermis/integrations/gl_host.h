@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "dermis/frame.h"
 #include "dermis/foundation/result.h"
+#include "dermis/frame.h"
 #include "dermis/integrations/gl_host_message_id.h"
 #include "dermis/rhi/device.h"
 #include "dermis/rhi/owned.h"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dermis/integrations/glfw_window.h"
 #include "dermis/foundation/result.h"
+#include "dermis/integrations/glfw_window.h"
 
 namespace dermis::glfw {
 

@@ -14,8 +14,8 @@
 
 #include <glm/glm.hpp>
 
-#include "dermis/reference/reference_light.h"
 #include "dermis/reference/message_id.h"
+#include "dermis/reference/reference_light.h"
 #include "dermis/result.h"
 
 namespace dermis::reference {

@@ -17,8 +17,8 @@
 #include "dermis/lights.h"
 #include "dermis/mesh.h"
 #include "dermis/reference/irradiance.h"
-#include "dermis/reference/texel_surfaces.h"
 #include "dermis/reference/message_id.h"
+#include "dermis/reference/texel_surfaces.h"
 #include "dermis/result.h"
 
 namespace dermis::reference {

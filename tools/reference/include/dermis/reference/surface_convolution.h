@@ -26,8 +26,8 @@
 #include <glm/glm.hpp>
 
 #include "dermis/diffusion_profile.h"
-#include "dermis/reference/surface_samples.h"
 #include "dermis/reference/message_id.h"
+#include "dermis/reference/surface_samples.h"
 #include "dermis/result.h"
 
 namespace dermis::reference {

@@ -28,8 +28,8 @@ struct SurfaceSamples {
 inline constexpr size_t kMaxSurfaceSamples = size_t(64) << 20;
 
 // `mesh` in model space, placed by `modelToWorld`, world units times `millimetresPerUnit` give millimetres.
-// Fails with reference::MessageId::ReferenceSettings for a non-positive or non-finite scale or spacing, or when the
-// surface would need more than kMaxSurfaceSamples samples, and with the mesh's validate() error.
+// Fails with reference::MessageId::ReferenceSettings for a non-positive or non-finite scale or spacing, or
+// when the surface would need more than kMaxSurfaceSamples samples, and with the mesh's validate() error.
 Result<SurfaceSamples> sampleSurface(const RenderMesh& mesh, const glm::dmat4& modelToWorld,
                                      double millimetresPerUnit, double spacingMm);
 
