@@ -20,15 +20,23 @@ cmake -S "$root/tests/consumer" -B "$work/package" -G Ninja -DCMAKE_BUILD_TYPE=R
 cmake --build "$work/package" -j "$(nproc)" >/dev/null
 "$work/package/dermis_consumer"
 
-# A GL-only host: the package's Vulkan and GLFW components exist, but this host has neither library.
+# A GL-only host: the package's Vulkan and GLFW components exist, but this host has neither library, so any
+# search for them would fail (and since nothing searches, the two variables go unused: no warning for that).
 cmake -S "$root/tests/consumer" -B "$work/gl-only" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DDERMIS_CONSUMER_COMPONENTS="gl;toolkit" \
-  -DCMAKE_DISABLE_FIND_PACKAGE_Vulkan=ON -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON "${launcher[@]}" >/dev/null
+  -DCMAKE_DISABLE_FIND_PACKAGE_Vulkan=ON -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON --no-warn-unused-cli \
+  "${launcher[@]}" >/dev/null
 cmake --build "$work/gl-only" -j "$(nproc)" >/dev/null
 gl_only=$("$work/gl-only/dermis_consumer")
 echo "$gl_only"
 if grep -q "vulkan" <<<"$gl_only"; then
   echo "test-consumer: error: the GL-only consumer rendered through Vulkan" >&2
+  exit 1
+fi
+# The same host asking for the vulkan component must fail to configure: the hidden package is really hidden.
+if cmake -S "$root/tests/consumer" -B "$work/vulkan-hidden" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DDERMIS_CONSUMER_COMPONENTS="gl;toolkit;vulkan" -DCMAKE_DISABLE_FIND_PACKAGE_Vulkan=ON >/dev/null 2>&1; then
+  echo "test-consumer: error: find_package(dermis COMPONENTS vulkan) succeeded with Vulkan hidden" >&2
   exit 1
 fi
 
