@@ -14,6 +14,7 @@
 
 #include <glm/glm.hpp>
 
+#include "dermis/reference/message_id.h"
 #include "dermis/reference/reference_light.h"
 #include "dermis/result.h"
 

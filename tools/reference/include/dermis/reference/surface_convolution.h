@@ -26,6 +26,7 @@
 #include <glm/glm.hpp>
 
 #include "dermis/diffusion_profile.h"
+#include "dermis/reference/message_id.h"
 #include "dermis/reference/surface_samples.h"
 #include "dermis/result.h"
 
