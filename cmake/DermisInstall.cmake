@@ -9,7 +9,7 @@ set(DERMIS_INSTALL_SHADERDIR "${CMAKE_INSTALL_DATADIR}/dermis/shaders")
 
 # Every library, private ones included: the libraries are static, so a consumer links the whole chain.
 set(dermis_installed_targets
-    dermis_glad dermis_rhi dermis_rhi_common dermis_rhi_gl dermis_rhi_mock dermis_shaders dermis dermis_egl
+    dermis_glad dermis_rhi dermis_rhi_validation dermis_rhi_common dermis_rhi_gl dermis_rhi_mock dermis_shaders dermis dermis_egl
     dermis_gl_host)
 foreach(optional dermis_image dermis_import dermis_glfw dermis_rhi_vulkan dermis_vulkan_host)
   if(TARGET ${optional})

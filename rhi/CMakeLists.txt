@@ -9,6 +9,7 @@ target_include_directories(dermis_rhi PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_compile_features(dermis_rhi PUBLIC cxx_std_20)
 dermis_set_warnings(dermis_rhi)
 
+add_subdirectory(validation)
 add_subdirectory(common)
 add_subdirectory(mock)
 add_subdirectory(gl)

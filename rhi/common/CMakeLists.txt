@@ -8,5 +8,5 @@ add_library(dermis_rhi_common STATIC
   src/object_lookup.cpp)
 add_library(dermis::rhi_common ALIAS dermis_rhi_common)
 target_include_directories(dermis_rhi_common PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
-target_link_libraries(dermis_rhi_common PUBLIC dermis::rhi)
+target_link_libraries(dermis_rhi_common PUBLIC dermis::rhi dermis::rhi_validation)
 dermis_set_warnings(dermis_rhi_common)

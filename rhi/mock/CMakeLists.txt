@@ -17,5 +17,5 @@ add_library(dermis::rhi_mock ALIAS dermis_rhi_mock)
 target_include_directories(dermis_rhi_mock
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(dermis_rhi_mock PUBLIC dermis::rhi)
+target_link_libraries(dermis_rhi_mock PUBLIC dermis::rhi PRIVATE dermis::rhi_validation)
 dermis_set_warnings(dermis_rhi_mock)

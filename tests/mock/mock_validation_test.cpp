@@ -521,12 +521,12 @@ TEST_F(MockValidation, BoundTextureDestroyedBeforeTheDraw) {
 
 TEST_F(MockValidation, NullHandleInACommand) {
   list->bindTexture(0, TextureHandle{}, linear);
-  EXPECT_TRUE(onlyFault(MessageId::HandleNull, {"bindTexture", "null texture"}));
+  EXPECT_TRUE(onlyFault(MessageId::CmdUseAfterDestroy, {"bindTexture", "null texture"}));
 }
 
 TEST_F(MockValidation, NeverIssuedHandleInACommand) {
   list->transition(BufferHandle{42, 1}, ResourceState::CopySrc);
-  EXPECT_TRUE(onlyFault(MessageId::HandleStale, {"buffer#42", "not created by this device"}));
+  EXPECT_TRUE(onlyFault(MessageId::CmdUseAfterDestroy, {"buffer#42", "not created by this device"}));
 }
 
 TEST_F(MockValidation, DeviceCallWithADestroyedHandle) {

@@ -6,18 +6,14 @@
 
 #include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/format.h"
+#include "dermis/rhi/validation/command_rules.h"
+#include "dermis/rhi/validation/error_codes.h"
 
 namespace dermis::rhi::common {
 namespace {
 
-constexpr size_t kMaxPushUniformBytes = 4096;
-
 std::string str(uint64_t value) {
   return std::to_string(value);
-}
-
-uint32_t indexBytes(IndexType type) {
-  return type == IndexType::UInt16 ? 2 : 4;
 }
 
 }  // namespace
@@ -37,16 +33,18 @@ Status CommandRecorder::status() const {
 
 Status CommandRecorder::seal() {
   if (sealed_)
-    return makeError(ErrorCode::InvalidUsage, MessageId::CmdListReused,
-                     "submit: this command list was submitted before; record a new list for each submission");
+    return validationError(
+        MessageId::CmdListReused,
+        "submit: this command list was submitted before; record a new list for each submission");
   sealed_ = true;
   if (failed_) return error_;
   if (pass_)
-    return makeError(ErrorCode::InvalidUsage, MessageId::CmdUnclosedRenderPass,
-                     "submit: a render pass is still open (missing endRenderPass)");
+    return validationError(MessageId::CmdUnclosedRenderPass,
+                           "submit: a render pass is still open (missing endRenderPass)");
   if (labelDepth_)
-    return makeError(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
-                     "submit: " + str(labelDepth_) + " debug label(s) still open (missing endDebugLabel)");
+    return validationError(
+        MessageId::CmdUnbalancedDebugLabel,
+        "submit: " + str(labelDepth_) + " debug label(s) still open (missing endDebugLabel)");
   DERMIS_TRY(checkLive(recorded_.buffers, "buffer"));
   DERMIS_TRY(checkLive(recorded_.textures, "texture"));
   DERMIS_TRY(checkLive(recorded_.samplers, "sampler"));
@@ -59,16 +57,23 @@ template <class HandleT>
 Status CommandRecorder::checkLive(const std::vector<HandleT>& handles, const char* kind) const {
   for (HandleT handle : handles)
     if (!find(handle))
-      return makeError(
-          ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
+      return validationError(
+          MessageId::CmdUseAfterDestroy,
           std::string("submit: a ") + kind + " the list uses was destroyed after it was recorded");
   return okStatus();
 }
 
-void CommandRecorder::fail(ErrorCode code, MessageId id, std::string message) {
-  if (failed_) return;
-  failed_ = true;
-  error_ = makeError(code, id, std::move(message));
+void CommandRecorder::fail(MessageId id, std::string message) {
+  passes(validationError(id, std::move(message)));
+}
+
+bool CommandRecorder::passes(Status rule) {
+  if (rule.ok()) return true;
+  if (!failed_) {
+    failed_ = true;
+    error_ = rule.error();
+  }
+  return false;
 }
 
 template <class HandleT>
@@ -77,29 +82,9 @@ auto CommandRecorder::use(HandleT handle, const char* kind, const char* call) {
   if (object)
     remember(handle);
   else
-    fail(ErrorCode::InvalidHandle, MessageId::CmdUseAfterDestroy,
+    fail(MessageId::CmdUseAfterDestroy,
          std::string(call) + ": " + (handle.isNull() ? "null " : "destroyed (stale) ") + kind + " handle");
   return object;
-}
-
-bool CommandRecorder::checkNotInPass(const char* call) {
-  if (!pass_) return true;
-  fail(ErrorCode::InvalidUsage, MessageId::CmdBadArgument,
-       std::string(call) + " inside a render pass; copies and transfers go between passes");
-  return false;
-}
-
-bool CommandRecorder::checkBindingNumber(BindingType type, uint32_t binding, const char* call) {
-  const DeviceLimits& limits = limits_;
-  const uint32_t limit = type == BindingType::UniformBuffer    ? limits.maxUniformBindings
-                         : type == BindingType::StorageBuffer  ? limits.maxStorageBindings
-                         : type == BindingType::SampledTexture ? limits.maxTextureUnits
-                                                               : limits.maxImageUnits;
-  if (binding < limit) return true;
-  fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-       std::string(call) + ": binding " + str(binding) + " is beyond the " + names_.owner + "'s " +
-           str(limit) + " " + bindingTypeName(type) + " binding points");
-  return false;
 }
 
 // ---- render passes ----------------------------------------------------------------------------------------
@@ -108,14 +93,14 @@ void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
   if (!recording()) return;
   const char* call = "beginRenderPass";
   if (pass_)
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdNestedRenderPass,
+    return fail(MessageId::CmdNestedRenderPass,
                 "beginRenderPass inside an open render pass (end the previous pass first)");
   if (desc.colors.empty() && desc.depth.texture.isNull())
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument, "beginRenderPass: no attachments");
+    return fail(MessageId::CmdBadArgument, "beginRenderPass: no attachments");
   if (desc.colors.size() > limits_.maxDrawBuffers)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "beginRenderPass: " + str(desc.colors.size()) + " colour attachments, the " + names_.owner +
-                    " draws to " + str(limits_.maxDrawBuffers));
+    return fail(MessageId::CmdBadArgument, "beginRenderPass: " + str(desc.colors.size()) +
+                                               " colour attachments, the " + names_.owner + " draws to " +
+                                               str(limits_.maxDrawBuffers));
 
   PassState pass;
   pass.labelDepth = labelDepth_;
@@ -124,7 +109,7 @@ void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
     const uint32_t w = mipExtent(texture.width, mip), h = mipExtent(texture.height, mip);
     if (width == 0) width = w, height = h;
     if (w == width && h == height) return true;
-    fail(ErrorCode::InvalidArgument, MessageId::CmdAttachmentSizeMismatch,
+    fail(MessageId::CmdAttachmentSizeMismatch,
          "beginRenderPass: " + describe("attachment", texture.debugName) + " is " + str(w) + "x" + str(h) +
              ", the pass's other attachments " + str(width) + "x" + str(height));
     return false;
@@ -133,13 +118,13 @@ void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
     const TextureDesc* texture = use(color.texture, "colour attachment texture", call);
     if (!texture) return;
     if (!hasFlag(texture->usage, TextureUsage::RenderTarget))
-      return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                  "beginRenderPass: colour attachment " + describe("texture", texture->debugName) +
-                      " was created without RenderTarget usage");
+      return fail(MessageId::CmdWrongUsage, "beginRenderPass: colour attachment " +
+                                                describe("texture", texture->debugName) +
+                                                " was created without RenderTarget usage");
     if (color.mipLevel >= texture->mipLevels)
-      return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                  "beginRenderPass: colour attachment " + describe("texture", texture->debugName) +
-                      " has no mip level " + str(color.mipLevel));
+      return fail(MessageId::CmdBadArgument, "beginRenderPass: colour attachment " +
+                                                 describe("texture", texture->debugName) +
+                                                 " has no mip level " + str(color.mipLevel));
     if (!checkSize(*texture, color.mipLevel)) return;
     pass.colors.push_back(texture->format);
     pass.attachments.push_back(color.texture);
@@ -148,16 +133,16 @@ void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
     const TextureDesc* texture = use(desc.depth.texture, "depth attachment texture", call);
     if (!texture) return;
     if (!hasFlag(texture->usage, TextureUsage::DepthTarget))
-      return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                  "beginRenderPass: depth attachment " + describe("texture", texture->debugName) +
-                      " was created without DepthTarget usage");
+      return fail(MessageId::CmdWrongUsage, "beginRenderPass: depth attachment " +
+                                                describe("texture", texture->debugName) +
+                                                " was created without DepthTarget usage");
     if (!checkSize(*texture, 0)) return;
     pass.depth = texture->format;
     pass.attachments.push_back(desc.depth.texture);
   }
   // The pass's own label (its debugName) takes one group of the label stack.
   if (!desc.debugName.empty() && labelDepth_ + 2 >= limits_.maxDebugGroupDepth)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+    return fail(MessageId::CmdBadArgument,
                 std::string("beginRenderPass: debug groups nest deeper than ") + names_.passLabelLimit);
   pass_ = std::move(pass);
   recorded_.commands.push_back(cmd::BeginRenderPass{uint32_t(recorded_.passes.size())});
@@ -166,11 +151,9 @@ void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
 
 void CommandRecorder::endRenderPass() {
   if (!recording()) return;
-  if (!pass_)
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdEndWithoutBegin,
-                "endRenderPass without beginRenderPass");
+  if (!pass_) return fail(MessageId::CmdEndWithoutBegin, "endRenderPass without beginRenderPass");
   if (labelDepth_ != pass_->labelDepth)
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
+    return fail(MessageId::CmdUnbalancedDebugLabel,
                 "endRenderPass: a debug label opened inside the pass is still open");
   pass_.reset();
   recorded_.commands.push_back(cmd::EndRenderPass{});
@@ -179,8 +162,7 @@ void CommandRecorder::endRenderPass() {
 void CommandRecorder::setViewport(const Viewport& viewport) {
   if (!recording()) return;
   if (!(viewport.width >= 0 && viewport.height >= 0))
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "setViewport: negative width or height");
+    return fail(MessageId::CmdBadArgument, "setViewport: negative width or height");
   recorded_.commands.push_back(cmd::SetViewport{viewport});
 }
 
@@ -201,17 +183,14 @@ void CommandRecorder::bindVertexBuffer(uint32_t slot, BufferHandle buffer, uint6
   if (!recording()) return;
   const BufferDesc* object = use(buffer, "vertex buffer", "bindVertexBuffer");
   if (!object) return;
-  if (slot >= limits_.maxVertexBindings)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "bindVertexBuffer: slot " + str(slot) + " is beyond the " + names_.owner + "'s " +
-                    str(limits_.maxVertexBindings));
+  if (!passes(checkVertexSlot(slot, limits_, names_))) return;
   if (!hasFlag(object->usage, BufferUsage::Vertex))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "bindVertexBuffer: " + describe("buffer", object->debugName) + " lacks Vertex usage");
   if (offset >= object->size)
-    return fail(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
-                "bindVertexBuffer: offset " + str(offset) + " is past the end of " +
-                    describe("buffer", object->debugName));
+    return fail(MessageId::BufferOutOfRange, "bindVertexBuffer: offset " + str(offset) +
+                                                 " is past the end of " +
+                                                 describe("buffer", object->debugName));
   vertexSlots_ |= 1u << slot;
   recorded_.commands.push_back(cmd::BindVertexBuffer{slot, buffer, offset});
 }
@@ -221,13 +200,9 @@ void CommandRecorder::bindIndexBuffer(BufferHandle buffer, IndexType type, uint6
   const BufferDesc* object = use(buffer, "index buffer", "bindIndexBuffer");
   if (!object) return;
   if (!hasFlag(object->usage, BufferUsage::Index))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "bindIndexBuffer: " + describe("buffer", object->debugName) + " lacks Index usage");
-  if (offset % indexBytes(type) || offset >= object->size)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "bindIndexBuffer: offset " + str(offset) +
-                    " is unaligned for the index type or past the end of " +
-                    describe("buffer", object->debugName));
+  if (!passes(checkIndexBufferOffset(type, offset, *object))) return;
   indexType_ = type;
   recorded_.commands.push_back(cmd::BindIndexBuffer{buffer, type, offset});
 }
@@ -237,20 +212,16 @@ void CommandRecorder::bindBufferRange(BindingType type, uint32_t binding, Buffer
   if (!recording()) return;
   const bool uniform = type == BindingType::UniformBuffer;
   const BufferDesc* object = use(buffer, uniform ? "uniform buffer" : "storage buffer", call);
-  if (!object || !checkBindingNumber(type, binding, call)) return;
+  if (!object || !passes(checkBindingNumber(type, binding, limits_, names_, call))) return;
   auto name = [&] { return describe("buffer", object->debugName); };
   if (!hasFlag(object->usage, uniform ? BufferUsage::Uniform : BufferUsage::Storage))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 std::string(call) + ": " + name() + " lacks " + (uniform ? "Uniform" : "Storage") + " usage");
-  const uint32_t alignment = uniform ? limits_.uniformAlignment : limits_.storageAlignment;
-  if (offset % alignment)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                std::string(call) + ": offset " + str(offset) + " is not a multiple of the " + names_.owner +
-                    "'s " + str(alignment) + "-byte offset alignment");
+  if (!passes(checkBindingOffsetAlignment(type, offset, limits_, names_, call))) return;
   if (offset >= object->size || size > object->size - offset)
-    return fail(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
-                std::string(call) + ": range at " + str(offset) + " of " + str(size) + " bytes is outside " +
-                    name() + " (" + str(object->size) + " bytes)");
+    return fail(MessageId::BufferOutOfRange, std::string(call) + ": range at " + str(offset) + " of " +
+                                                 str(size) + " bytes is outside " + name() + " (" +
+                                                 str(object->size) + " bytes)");
   if (size == 0) size = object->size - offset;
   bindings_[binding] = Binding{type, {}};
   recorded_.commands.push_back(cmd::BindBufferRange{type, binding, buffer, offset, size});
@@ -271,10 +242,10 @@ void CommandRecorder::bindTexture(uint32_t binding, TextureHandle texture, Sampl
   const char* call = "bindTexture";
   const TextureDesc* object = use(texture, "texture", call);
   if (!object || !use(sampler, "sampler", call) ||
-      !checkBindingNumber(BindingType::SampledTexture, binding, call))
+      !passes(checkBindingNumber(BindingType::SampledTexture, binding, limits_, names_, call)))
     return;
   if (!hasFlag(object->usage, TextureUsage::Sampled))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "bindTexture: " + describe("texture", object->debugName) + " lacks Sampled usage");
   bindings_[binding] = Binding{BindingType::SampledTexture, texture};
   recorded_.commands.push_back(cmd::BindTexture{binding, texture, sampler});
@@ -284,14 +255,14 @@ void CommandRecorder::bindStorageTexture(uint32_t binding, TextureHandle texture
   if (!recording()) return;
   const char* call = "bindStorageTexture";
   const TextureDesc* object = use(texture, "texture", call);
-  if (!object || !checkBindingNumber(BindingType::StorageTexture, binding, call)) return;
+  if (!object || !passes(checkBindingNumber(BindingType::StorageTexture, binding, limits_, names_, call)))
+    return;
   if (!hasFlag(object->usage, TextureUsage::Storage))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "bindStorageTexture: " + describe("texture", object->debugName) + " lacks Storage usage");
   if (mipLevel >= object->mipLevels)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "bindStorageTexture: " + describe("texture", object->debugName) + " has no mip level " +
-                    str(mipLevel));
+    return fail(MessageId::CmdBadArgument, "bindStorageTexture: " + describe("texture", object->debugName) +
+                                               " has no mip level " + str(mipLevel));
   bindings_[binding] = Binding{BindingType::StorageTexture, {}};
   recorded_.commands.push_back(cmd::BindStorageTexture{binding, texture, mipLevel});
 }
@@ -299,20 +270,14 @@ void CommandRecorder::bindStorageTexture(uint32_t binding, TextureHandle texture
 void CommandRecorder::pushUniforms(uint32_t binding, std::span<const std::byte> data) {
   if (!recording()) return;
   const char* call = "pushUniforms";
-  if (data.empty())
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument, "pushUniforms: no data");
-  if (data.size() > kMaxPushUniformBytes)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdUniformTooLarge,
-                "pushUniforms: " + str(data.size()) + " bytes at binding " + str(binding) + " exceed the " +
-                    str(kMaxPushUniformBytes) + "-byte limit; use a uniform buffer");
-  if (!checkBindingNumber(BindingType::UniformBuffer, binding, call)) return;
+  if (!passes(checkPushUniformsSize(binding, data.size()))) return;
+  if (!passes(checkBindingNumber(BindingType::UniformBuffer, binding, limits_, names_, call))) return;
   // Aligned here, so the executor can bind each block straight out of one upload.
   std::vector<std::byte>& bytes = recorded_.uniforms;
   const uint64_t alignment = limits_.uniformAlignment;
   const uint64_t offset = (bytes.size() + alignment - 1) / alignment * alignment;
   if (offset + data.size() > UINT32_MAX)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "pushUniforms: the list holds 4 GiB already");
+    return fail(MessageId::CmdBadArgument, "pushUniforms: the list holds 4 GiB already");
   bytes.resize(offset);
   bytes.insert(bytes.end(), data.begin(), data.end());
   bindings_[binding] = Binding{BindingType::UniformBuffer, {}};
@@ -327,16 +292,16 @@ bool CommandRecorder::checkBindings(const PipelineInterface& pipeline, const cha
   for (const BindingSlot& slot : pipeline.bindings) {
     auto it = bindings_.find(slot.binding);
     if (it == bindings_.end()) {
-      fail(ErrorCode::InvalidUsage, MessageId::CmdMissingBinding,
-           std::string(call) + ": " + name() + " declares " + bindingTypeName(slot.type) + " binding " +
-               str(slot.binding) + ", but nothing is bound there");
+      fail(MessageId::CmdMissingBinding, std::string(call) + ": " + name() + " declares " +
+                                             bindingTypeName(slot.type) + " binding " + str(slot.binding) +
+                                             ", but nothing is bound there");
       return false;
     }
     if (it->second.type != slot.type) {
-      fail(ErrorCode::InvalidUsage, MessageId::CmdBindingTypeMismatch,
-           std::string(call) + ": " + name() + " declares binding " + str(slot.binding) + " as " +
-               bindingTypeName(slot.type) + ", but a " + bindingTypeName(it->second.type) +
-               " is bound there");
+      fail(MessageId::CmdBindingTypeMismatch, std::string(call) + ": " + name() + " declares binding " +
+                                                  str(slot.binding) + " as " + bindingTypeName(slot.type) +
+                                                  ", but a " + bindingTypeName(it->second.type) +
+                                                  " is bound there");
       return false;
     }
   }
@@ -351,10 +316,10 @@ bool CommandRecorder::checkDrawTargets(const PipelineInterface& pipeline, const 
       for (Format f : colors) text.append(text.size() > 1 ? ", " : "").append(formatName(f));
       return text.append("] depth ").append(formatName(depth));
     };
-    fail(ErrorCode::InvalidUsage, MessageId::CmdAttachmentFormatMismatch,
-         std::string(call) + ": " + name() + " renders to " +
-             list(pipeline.colorFormats, pipeline.depthFormat) + ", the render pass has " +
-             list(pass_->colors, pass_->depth));
+    fail(MessageId::CmdAttachmentFormatMismatch, std::string(call) + ": " + name() + " renders to " +
+                                                     list(pipeline.colorFormats, pipeline.depthFormat) +
+                                                     ", the render pass has " +
+                                                     list(pass_->colors, pass_->depth));
     return false;
   }
   // Sampling a texture while rendering into it is a feedback loop: undefined in GL, an error in Vulkan.
@@ -363,17 +328,16 @@ bool CommandRecorder::checkDrawTargets(const PipelineInterface& pipeline, const 
     const TextureHandle sampled = bindings_.at(slot.binding).texture;
     if (std::find(pass_->attachments.begin(), pass_->attachments.end(), sampled) !=
         pass_->attachments.end()) {
-      fail(ErrorCode::InvalidUsage, MessageId::CmdSampledWhileTarget,
-           std::string(call) + ": the texture at binding " + str(slot.binding) +
-               " is also an attachment of the current render pass");
+      fail(MessageId::CmdSampledWhileTarget, std::string(call) + ": the texture at binding " +
+                                                 str(slot.binding) +
+                                                 " is also an attachment of the current render pass");
       return false;
     }
   }
   for (uint32_t slot = 0; slot < pipeline.vertexBuffers.size(); ++slot) {
     if (vertexSlots_ & (1u << slot)) continue;
-    fail(
-        ErrorCode::InvalidUsage, MessageId::CmdMissingVertexBuffer,
-        std::string(call) + ": " + name() + " reads vertex buffer slot " + str(slot) + ", but none is bound");
+    fail(MessageId::CmdMissingVertexBuffer, std::string(call) + ": " + name() + " reads vertex buffer slot " +
+                                                str(slot) + ", but none is bound");
     return false;
   }
   return true;
@@ -381,27 +345,25 @@ bool CommandRecorder::checkDrawTargets(const PipelineInterface& pipeline, const 
 
 const PipelineInterface* CommandRecorder::pipelineFor(bool compute, const char* call) {
   if (pipeline_.isNull()) {
-    fail(ErrorCode::InvalidUsage,
-         compute ? MessageId::CmdDispatchWithoutPipeline : MessageId::CmdDrawWithoutPipeline,
+    fail(compute ? MessageId::CmdDispatchWithoutPipeline : MessageId::CmdDrawWithoutPipeline,
          std::string(call) + " without a bound " + (compute ? "compute" : "graphics") + " pipeline");
     return nullptr;
   }
   const PipelineInterface* pipeline = use(pipeline_, "pipeline", call);
   if (!pipeline) return nullptr;
   if (pipeline->compute != compute) {
-    fail(ErrorCode::InvalidUsage, MessageId::CmdPipelineKindMismatch,
-         std::string(call) + ": the bound " + describe("pipeline", pipeline->debugName) + " is a " +
-             (pipeline->compute ? "compute" : "graphics") + " pipeline");
+    fail(MessageId::CmdPipelineKindMismatch, std::string(call) + ": the bound " +
+                                                 describe("pipeline", pipeline->debugName) + " is a " +
+                                                 (pipeline->compute ? "compute" : "graphics") + " pipeline");
     return nullptr;
   }
   if (compute && pass_) {
-    fail(ErrorCode::InvalidUsage, MessageId::CmdDispatchInsideRenderPass,
+    fail(MessageId::CmdDispatchInsideRenderPass,
          std::string(call) + " inside a render pass; end the pass first");
     return nullptr;
   }
   if (!compute && !pass_) {
-    fail(ErrorCode::InvalidUsage, MessageId::CmdDrawOutsideRenderPass,
-         std::string(call) + " outside a render pass");
+    fail(MessageId::CmdDrawOutsideRenderPass, std::string(call) + " outside a render pass");
     return nullptr;
   }
   if (!checkBindings(*pipeline, call)) return nullptr;
@@ -418,21 +380,14 @@ void CommandRecorder::draw(uint32_t vertexCount, uint32_t instanceCount, uint32_
 void CommandRecorder::drawIndexed(uint32_t indexCount, uint32_t instanceCount, uint32_t firstIndex,
                                   int32_t vertexOffset, uint32_t firstInstance) {
   if (!recording() || !pipelineFor(false, "drawIndexed")) return;
-  if (!indexType_)
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdMissingIndexBuffer,
-                "drawIndexed without an index buffer");
+  if (!indexType_) return fail(MessageId::CmdMissingIndexBuffer, "drawIndexed without an index buffer");
   recorded_.commands.push_back(
       cmd::DrawIndexed{indexCount, instanceCount, firstIndex, vertexOffset, firstInstance});
 }
 
 void CommandRecorder::dispatch(uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) {
   if (!recording() || !pipelineFor(true, "dispatch")) return;
-  const auto& limit = limits_.maxComputeGroups;
-  if (groupsX > limit[0] || groupsY > limit[1] || groupsZ > limit[2])
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "dispatch: " + str(groupsX) + "x" + str(groupsY) + "x" + str(groupsZ) + " groups exceed " +
-                    names_.maxComputeGroups + " " + str(limit[0]) + "x" + str(limit[1]) + "x" +
-                    str(limit[2]));
+  if (!passes(checkDispatchGroups(groupsX, groupsY, groupsZ, limits_, names_))) return;
   recorded_.commands.push_back(cmd::Dispatch{groupsX, groupsY, groupsZ});
 }
 
@@ -440,49 +395,47 @@ void CommandRecorder::dispatch(uint32_t groupsX, uint32_t groupsY, uint32_t grou
 
 void CommandRecorder::updateBuffer(BufferHandle dst, uint64_t offset, std::span<const std::byte> data) {
   const char* call = "updateBuffer";
-  if (!recording() || !checkNotInPass(call)) return;
+  if (!recording() || !passes(checkOutsideRenderPass(pass_.has_value(), call))) return;
   const BufferDesc* to = use(dst, "buffer", call);
   if (!to) return;
   auto name = [&] { return describe("buffer", to->debugName); };
   if (!hasFlag(to->usage, BufferUsage::CopyDst))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
-                "updateBuffer: " + name() + " lacks CopyDst usage");
+    return fail(MessageId::CmdWrongUsage, "updateBuffer: " + name() + " lacks CopyDst usage");
   if (data.empty() || data.size() > kMaxUpdateBufferBytes)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+    return fail(MessageId::CmdBadArgument,
                 "updateBuffer: " + str(data.size()) + " bytes; 1 to " + str(kMaxUpdateBufferBytes) +
                     " are allowed (larger data goes through a staging buffer and copyBuffer)");
   if (offset > to->size || data.size() > to->size - offset)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
-                "updateBuffer: " + str(data.size()) + " bytes at offset " + str(offset) + " do not fit " +
-                    name() + " (" + str(to->size) + " bytes)");
+    return fail(MessageId::CmdCopyOutOfRange, "updateBuffer: " + str(data.size()) + " bytes at offset " +
+                                                  str(offset) + " do not fit " + name() + " (" +
+                                                  str(to->size) + " bytes)");
   std::vector<std::byte>& bytes = recorded_.updates;
   if (bytes.size() + data.size() > UINT32_MAX)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "updateBuffer: the list holds 4 GiB already");
+    return fail(MessageId::CmdBadArgument, "updateBuffer: the list holds 4 GiB already");
   recorded_.commands.push_back(cmd::UpdateBuffer{dst, offset, uint32_t(bytes.size()), uint32_t(data.size())});
   bytes.insert(bytes.end(), data.begin(), data.end());
 }
 
 void CommandRecorder::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHandle dst, uint64_t dstOffset,
                                  uint64_t size) {
-  if (!recording() || !checkNotInPass("copyBuffer")) return;
+  if (!recording() || !passes(checkOutsideRenderPass(pass_.has_value(), "copyBuffer"))) return;
   const BufferDesc* from = use(src, "source buffer", "copyBuffer");
   const BufferDesc* to = from ? use(dst, "destination buffer", "copyBuffer") : nullptr;
   if (!to) return;
   if (!hasFlag(from->usage, BufferUsage::CopySrc) || !hasFlag(to->usage, BufferUsage::CopyDst))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "copyBuffer: the source needs CopySrc and the destination CopyDst usage (" +
                     describe("buffer", from->debugName) + " to " + describe("buffer", to->debugName) + ")");
   auto outside = [size](const BufferDesc& b, uint64_t offset) {
     return offset > b.size || size > b.size - offset;
   };
   if (outside(*from, srcOffset) || outside(*to, dstOffset))
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
-                "copyBuffer: " + str(size) + " bytes from offset " + str(srcOffset) + " of " +
-                    str(from->size) + " to offset " + str(dstOffset) + " of " + str(to->size) +
-                    " is out of range");
+    return fail(MessageId::CmdCopyOutOfRange, "copyBuffer: " + str(size) + " bytes from offset " +
+                                                  str(srcOffset) + " of " + str(from->size) + " to offset " +
+                                                  str(dstOffset) + " of " + str(to->size) +
+                                                  " is out of range");
   if (src == dst && srcOffset < dstOffset + size && dstOffset < srcOffset + size)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+    return fail(MessageId::CmdBadArgument,
                 "copyBuffer: source and destination ranges overlap in the same buffer");
   recorded_.commands.push_back(cmd::CopyBuffer{src, srcOffset, dst, dstOffset, size});
 }
@@ -490,22 +443,21 @@ void CommandRecorder::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHan
 void CommandRecorder::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, BufferHandle dst,
                                           uint64_t dstOffset) {
   const char* call = "copyTextureToBuffer";
-  if (!recording() || !checkNotInPass(call)) return;
+  if (!recording() || !passes(checkOutsideRenderPass(pass_.has_value(), call))) return;
   const TextureDesc* from = use(src, "texture", call);
   const BufferDesc* to = from ? use(dst, "buffer", call) : nullptr;
   if (!to) return;
   if (!hasFlag(from->usage, TextureUsage::CopySrc) || !hasFlag(to->usage, BufferUsage::CopyDst))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "copyTextureToBuffer: the texture needs CopySrc and the buffer CopyDst usage (" +
                     describe("texture", from->debugName) + " to " + describe("buffer", to->debugName) + ")");
   if (mipLevel >= from->mipLevels)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "copyTextureToBuffer: " + describe("texture", from->debugName) + " has no mip level " +
-                    str(mipLevel));
+    return fail(MessageId::CmdBadArgument, "copyTextureToBuffer: " + describe("texture", from->debugName) +
+                                               " has no mip level " + str(mipLevel));
   const uint64_t bytes =
       textureLevelBytes(from->format, mipExtent(from->width, mipLevel), mipExtent(from->height, mipLevel));
   if (dstOffset > to->size || bytes > to->size - dstOffset || bytes > uint64_t(INT32_MAX))
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
+    return fail(MessageId::CmdCopyOutOfRange,
                 "copyTextureToBuffer: mip " + str(mipLevel) + " of " + describe("texture", from->debugName) +
                     " takes " + str(bytes) + " bytes, which do not fit at offset " + str(dstOffset) + " of " +
                     describe("buffer", to->debugName) + " (" + str(to->size) + " bytes)");
@@ -514,7 +466,7 @@ void CommandRecorder::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, 
 
 void CommandRecorder::copyTexture(TextureHandle src, TextureHandle dst) {
   const char* call = "copyTexture";
-  if (!recording() || !checkNotInPass(call)) return;
+  if (!recording() || !passes(checkOutsideRenderPass(pass_.has_value(), call))) return;
   const TextureDesc* from = use(src, "source texture", call);
   const TextureDesc* to = from ? use(dst, "destination texture", call) : nullptr;
   if (!to) return;
@@ -522,17 +474,16 @@ void CommandRecorder::copyTexture(TextureHandle src, TextureHandle dst) {
     return describe("texture", from->debugName) + " to " + describe("texture", to->debugName);
   };
   if (src == dst)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
-                "copyTexture: source and destination are one texture");
+    return fail(MessageId::CmdBadArgument, "copyTexture: source and destination are one texture");
   if (!hasFlag(from->usage, TextureUsage::CopySrc) || !hasFlag(to->usage, TextureUsage::CopyDst))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdWrongUsage,
+    return fail(MessageId::CmdWrongUsage,
                 "copyTexture: the source needs CopySrc and the destination CopyDst usage (" + names() + ")");
   if (from->format != to->format)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdFormatMismatch,
-                "copyTexture: " + names() + ": formats " + formatName(from->format) + " and " +
-                    formatName(to->format) + " differ");
+    return fail(MessageId::CmdFormatMismatch, "copyTexture: " + names() + ": formats " +
+                                                  formatName(from->format) + " and " +
+                                                  formatName(to->format) + " differ");
   if (from->width != to->width || from->height != to->height || from->mipLevels != to->mipLevels)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdCopyOutOfRange,
+    return fail(MessageId::CmdCopyOutOfRange,
                 "copyTexture: " + names() + ": sizes or mip counts differ (whole textures are copied)");
   recorded_.commands.push_back(cmd::CopyTexture{src, dst});
 }
@@ -554,7 +505,7 @@ void CommandRecorder::writeTimestamp(QueryPoolHandle pool, uint32_t index) {
   const std::optional<uint32_t> count = use(pool, "timestamp pool", "writeTimestamp");
   if (!count) return;
   if (index >= *count)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdQueryOutOfRange,
+    return fail(MessageId::CmdQueryOutOfRange,
                 "writeTimestamp: index " + str(index) + " in a pool of " + str(*count));
   recorded_.commands.push_back(cmd::WriteTimestamp{pool, index});
 }
@@ -563,7 +514,7 @@ void CommandRecorder::beginDebugLabel(std::string_view label) {
   if (!recording()) return;
   // Two groups stay free: a render pass's own label, and whatever the host pushed around submit.
   if (labelDepth_ + 3 >= limits_.maxDebugGroupDepth)
-    return fail(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
+    return fail(MessageId::CmdBadArgument,
                 std::string("beginDebugLabel: labels nest deeper than ") + names_.labelLimit);
   const size_t size = std::min<size_t>(label.size(), limits_.maxDebugMessageLength - 1);
   recorded_.commands.push_back(cmd::BeginDebugLabel{uint32_t(recorded_.labels.size()), uint32_t(size)});
@@ -574,7 +525,7 @@ void CommandRecorder::beginDebugLabel(std::string_view label) {
 void CommandRecorder::endDebugLabel() {
   if (!recording()) return;
   if (labelDepth_ == 0 || (pass_ && labelDepth_ == pass_->labelDepth))
-    return fail(ErrorCode::InvalidUsage, MessageId::CmdUnbalancedDebugLabel,
+    return fail(MessageId::CmdUnbalancedDebugLabel,
                 pass_ ? "endDebugLabel inside a render pass closes a label opened before the pass"
                       : "endDebugLabel without beginDebugLabel");
   --labelDepth_;

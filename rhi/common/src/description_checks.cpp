@@ -6,12 +6,14 @@
 
 #include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/format.h"
+#include "dermis/rhi/validation/description_rules.h"
+#include "dermis/rhi/validation/error_codes.h"
 
 namespace dermis::rhi::common {
 namespace {
 
 Error invalidPipeline(const std::string& name, const std::string& problem) {
-  return makeError(ErrorCode::InvalidArgument, MessageId::PipelineInvalid, name + ": " + problem);
+  return validationError(MessageId::PipelineInvalid, name + ": " + problem);
 }
 
 uint32_t fullMipChain(uint32_t width, uint32_t height) {
@@ -45,71 +47,64 @@ const char* usageProblem(const FormatInfo& info, TextureUsage usage) {
 Status checkBufferDesc(const BufferDesc& desc, std::span<const std::byte> initialData) {
   const std::string name = describe("buffer", desc.debugName);
   if (desc.size == 0)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferZeroSize,
-                     "createBuffer " + name + ": size is 0");
+    return validationError(MessageId::BufferZeroSize, "createBuffer " + name + ": size is 0");
   if (desc.usage == BufferUsage::None)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferNoUsage,
-                     "createBuffer " + name + ": no usage");
+    return validationError(MessageId::BufferNoUsage, "createBuffer " + name + ": no usage");
   if (!initialData.empty() && initialData.size() != desc.size)
-    return makeError(ErrorCode::InvalidArgument, MessageId::BufferInitialDataSize,
-                     "createBuffer " + name + ": initial data has " + std::to_string(initialData.size()) +
-                         " bytes, the buffer " + std::to_string(desc.size));
+    return validationError(MessageId::BufferInitialDataSize, "createBuffer " + name + ": initial data has " +
+                                                                 std::to_string(initialData.size()) +
+                                                                 " bytes, the buffer " +
+                                                                 std::to_string(desc.size));
   return okStatus();
 }
 
 Status checkBufferRange(const BufferDesc& desc, uint64_t offset, uint64_t size, const char* call) {
   if (offset <= desc.size && size <= desc.size - offset) return okStatus();
-  return makeError(ErrorCode::InvalidArgument, MessageId::BufferOutOfRange,
-                   std::string(call) + " " + describe("buffer", desc.debugName) + ": bytes [" +
-                       std::to_string(offset) + ", " + std::to_string(offset + size) + ") are outside its " +
-                       std::to_string(desc.size) + " bytes");
+  return validationError(MessageId::BufferOutOfRange,
+                         std::string(call) + " " + describe("buffer", desc.debugName) + ": bytes [" +
+                             std::to_string(offset) + ", " + std::to_string(offset + size) +
+                             ") are outside its " + std::to_string(desc.size) + " bytes");
 }
 
 Status checkTextureDesc(const TextureDesc& desc, bool storable, const DeviceLimits& limits,
                         const LimitNames& names, const std::string& name) {
   const FormatInfo& info = formatInfo(desc.format);
   if (!storable)
-    return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureUnsupportedFormat,
-                     name + ": format " + info.name + " cannot be stored");
+    return validationError(MessageId::TextureUnsupportedFormat,
+                           name + ": format " + info.name + " cannot be stored");
   if (desc.usage == TextureUsage::None)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureNoUsage, name + ": no usage");
+    return validationError(MessageId::TextureNoUsage, name + ": no usage");
   const std::string size = std::to_string(desc.width) + "x" + std::to_string(desc.height);
   if (desc.width == 0 || desc.height == 0)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureZeroSize,
-                     name + ": width and height must be > 0 (got " + size + ")");
+    return validationError(MessageId::TextureZeroSize,
+                           name + ": width and height must be > 0 (got " + size + ")");
   if (desc.width > limits.maxTextureSize || desc.height > limits.maxTextureSize)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureTooLarge,
-                     name + ": " + size + " exceeds " + names.maxTextureSize + " " +
-                         std::to_string(limits.maxTextureSize));
+    return validationError(MessageId::TextureTooLarge, name + ": " + size + " exceeds " +
+                                                           names.maxTextureSize + " " +
+                                                           std::to_string(limits.maxTextureSize));
   const uint32_t chain = fullMipChain(desc.width, desc.height);
   if (desc.mipLevels == 0 || desc.mipLevels > chain)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureBadMip,
-                     name + ": " + std::to_string(desc.mipLevels) + " mip levels requested, a " + size +
-                         " texture has 1 to " + std::to_string(chain));
+    return validationError(MessageId::TextureBadMip, name + ": " + std::to_string(desc.mipLevels) +
+                                                         " mip levels requested, a " + size +
+                                                         " texture has 1 to " + std::to_string(chain));
   if (const char* problem = usageProblem(info, desc.usage))
-    return makeError(ErrorCode::UnsupportedFormat, MessageId::TextureFormatUsage,
-                     name + ": format " + info.name + " " + problem);
-  if (info.isCompressed && (desc.width % info.blockSize || desc.height % info.blockSize))
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureBlockAlignment,
-                     name + ": " + info.name + " needs a size in whole " + std::to_string(info.blockSize) +
-                         "x" + std::to_string(info.blockSize) + " blocks (got " + size + ")");
-  return okStatus();
+    return validationError(MessageId::TextureFormatUsage, name + ": format " + info.name + " " + problem);
+  return checkTextureBlockAlignment(desc, name);
 }
 
 Status checkTextureUpload(const TextureDesc& desc, uint32_t mipLevel, uint64_t bytes,
                           const std::string& name) {
   if (mipLevel >= desc.mipLevels)
-    return makeError(
-        ErrorCode::InvalidArgument, MessageId::TextureBadMip,
-        name + ": mip level " + std::to_string(mipLevel) + " of " + std::to_string(desc.mipLevels));
+    return validationError(MessageId::TextureBadMip, name + ": mip level " + std::to_string(mipLevel) +
+                                                         " of " + std::to_string(desc.mipLevels));
   const uint32_t width = mipExtent(desc.width, mipLevel);
   const uint32_t height = mipExtent(desc.height, mipLevel);
   const uint64_t expected = textureLevelBytes(desc.format, width, height);
   if (bytes != expected)
-    return makeError(ErrorCode::InvalidArgument, MessageId::TextureUploadSize,
-                     name + ": mip " + std::to_string(mipLevel) + " (" + std::to_string(width) + "x" +
-                         std::to_string(height) + " " + formatName(desc.format) + ") takes " +
-                         std::to_string(expected) + " bytes, got " + std::to_string(bytes));
+    return validationError(MessageId::TextureUploadSize,
+                           name + ": mip " + std::to_string(mipLevel) + " (" + std::to_string(width) + "x" +
+                               std::to_string(height) + " " + formatName(desc.format) + ") takes " +
+                               std::to_string(expected) + " bytes, got " + std::to_string(bytes));
   return okStatus();
 }
 
@@ -119,9 +114,10 @@ Status checkPipelineBindings(const std::vector<BindingSlot>& bindings, const Dev
     const BindingSlot& slot = bindings[i];
     for (size_t j = 0; j < i; ++j)
       if (bindings[j].binding == slot.binding)
-        return makeError(ErrorCode::InvalidArgument, MessageId::PipelineBindingConflict,
-                         name + ": binding " + std::to_string(slot.binding) + " is declared twice (" +
-                             bindingTypeName(bindings[j].type) + " and " + bindingTypeName(slot.type) + ")");
+        return validationError(MessageId::PipelineBindingConflict,
+                               name + ": binding " + std::to_string(slot.binding) + " is declared twice (" +
+                                   bindingTypeName(bindings[j].type) + " and " + bindingTypeName(slot.type) +
+                                   ")");
     const uint32_t limit = bindingLimit(limits, slot.type);
     if (slot.binding >= limit)
       return invalidPipeline(name, std::string(bindingTypeName(slot.type)) + " binding " +

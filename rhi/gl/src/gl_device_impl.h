@@ -23,7 +23,7 @@
 namespace dermis::rhi::gl {
 
 // What the context can do, queried once so recording validates without touching GL.
-using Limits = common::DeviceLimits;
+using Limits = DeviceLimits;
 
 // Resources remember their description for validation, and the executor tracks their shader writes to pick
 // memory barriers when another kind of use follows.
@@ -105,7 +105,7 @@ class GlDevice final : public Device {
   void setLogCallback(LogCallback callback) override { log_ = std::move(callback); }
 
   // -- backend internals --
-  static constexpr common::LimitNames kLimitNames{"context",
+  static constexpr LimitNames kLimitNames{"context",
                                                   "GL_MAX_TEXTURE_SIZE",
                                                   "GL_MAX_VERTEX_ATTRIBS",
                                                   "GL_MAX_VERTEX_ATTRIB_STRIDE",

@@ -25,6 +25,7 @@ void MockCommandList::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHan
   const Ref<BufferHandle> srcRef = state_->ref(src);
   const Ref<BufferHandle> dstRef = state_->ref(dst);
   const uint64_t seq = record(CopyBufferCall{0, srcRef, srcOffset, dstRef, dstOffset, size});
+  if (!passes(checkOutsideRenderPass(pass_.has_value(), "copyBuffer"), seq)) return;
   const BufferRecord* s = resolve(src, "copyBuffer source", seq);
   const BufferRecord* d = resolve(dst, "copyBuffer destination", seq);
   if (!s || !d) return;
@@ -62,7 +63,9 @@ void MockCommandList::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHan
 
 void MockCommandList::updateBuffer(BufferHandle dst, uint64_t offset, std::span<const std::byte> data) {
   const Ref<BufferHandle> dstRef = state_->ref(dst);
-  const uint64_t seq = record(UpdateBufferCall{0, dstRef, offset, std::vector<std::byte>(data.begin(), data.end())});
+  const uint64_t seq =
+      record(UpdateBufferCall{0, dstRef, offset, std::vector<std::byte>(data.begin(), data.end())});
+  if (!passes(checkOutsideRenderPass(pass_.has_value(), "updateBuffer"), seq)) return;
   const BufferRecord* d = resolve(dst, "updateBuffer destination", seq);
   if (!d) return;
   bool valid = true;
@@ -79,7 +82,8 @@ void MockCommandList::updateBuffer(BufferHandle dst, uint64_t offset, std::span<
   check(fits(offset, data.size(), d->desc.size), MessageId::CmdCopyOutOfRange,
         "updateBuffer: range " + rangeText(offset, data.size()) + " exceeds " + describe(dstRef) + " of " +
             std::to_string(d->desc.size) + " bytes");
-  requireState(dst, StateNeed::of(ResourceState::CopyDst), seq, "updateBuffer: destination " + describe(dstRef));
+  requireState(dst, StateNeed::of(ResourceState::CopyDst), seq,
+               "updateBuffer: destination " + describe(dstRef));
   if (valid) ops_.push_back(UpdateBufferOp{dst, offset, std::vector<std::byte>(data.begin(), data.end())});
 }
 
@@ -88,6 +92,7 @@ void MockCommandList::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, 
   const Ref<TextureHandle> srcRef = state_->ref(src);
   const Ref<BufferHandle> dstRef = state_->ref(dst);
   const uint64_t seq = record(CopyTextureToBufferCall{0, srcRef, mipLevel, dstRef, dstOffset});
+  if (!passes(checkOutsideRenderPass(pass_.has_value(), "copyTextureToBuffer"), seq)) return;
   const TextureRecord* s = resolve(src, "copyTextureToBuffer source", seq);
   const BufferRecord* d = resolve(dst, "copyTextureToBuffer destination", seq);
   if (!s || !d) return;
@@ -106,7 +111,7 @@ void MockCommandList::copyTextureToBuffer(TextureHandle src, uint32_t mipLevel, 
   requireState(dst, StateNeed::of(ResourceState::CopyDst), seq,
                "copyTextureToBuffer: destination " + describe(dstRef));
   if (mipLevel >= s->desc.mipLevels) {
-    fault(MessageId::TextureBadMip,
+    fault(MessageId::CmdBadArgument,
           "copyTextureToBuffer: mip " + std::to_string(mipLevel) + " of " + describe(srcRef) +
               ", which has " + std::to_string(s->desc.mipLevels) + " levels",
           seq);
@@ -130,6 +135,7 @@ void MockCommandList::copyTexture(TextureHandle src, TextureHandle dst) {
   const Ref<TextureHandle> srcRef = state_->ref(src);
   const Ref<TextureHandle> dstRef = state_->ref(dst);
   const uint64_t seq = record(CopyTextureCall{0, srcRef, dstRef});
+  if (!passes(checkOutsideRenderPass(pass_.has_value(), "copyTexture"), seq)) return;
   const TextureRecord* s = resolve(src, "copyTexture source", seq);
   const TextureRecord* d = resolve(dst, "copyTexture destination", seq);
   if (!s || !d) return;

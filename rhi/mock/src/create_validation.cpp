@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dermis/rhi/validation/description_rules.h"
 #include "mock_state.h"
 
 namespace dermis::rhi::mock {
@@ -94,6 +95,8 @@ Check checkTextureDesc(const TextureDesc& desc, const DeviceInfo& info) {
     return problem(MessageId::TextureFormatUsage, subject, formatText + " cannot be a colour attachment");
   if (hasFlag(desc.usage, TextureUsage::DepthTarget) && !format.isDepth)
     return problem(MessageId::TextureFormatUsage, subject, formatText + " cannot be a depth attachment");
+  if (Status blocks = checkTextureBlockAlignment(desc, subject); !blocks.ok())
+    return Problem{MessageId(blocks.error().id), blocks.error().message};
   return std::nullopt;
 }
 

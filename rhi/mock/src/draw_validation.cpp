@@ -23,6 +23,7 @@ void MockCommandList::drawIndexed(uint32_t indexCount, uint32_t instanceCount, u
 void MockCommandList::dispatch(uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) {
   const uint64_t seq = record(DispatchCall{0, groupsX, groupsY, groupsZ});
   validateDispatch(seq);
+  passes(checkDispatchGroups(groupsX, groupsY, groupsZ, state_->limits, MockState::kLimitNames), seq);
 }
 
 void MockCommandList::validateDraw(const char* call, bool indexed, uint64_t seq) {

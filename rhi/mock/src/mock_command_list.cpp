@@ -8,8 +8,6 @@
 namespace dermis::rhi::mock {
 namespace {
 
-constexpr size_t kMaxPushUniformBytes = 4096;
-
 std::string bindingSubject(const char* call, const char* what, uint32_t number) {
   return std::string(call) + " (" + what + " " + std::to_string(number) + ")";
 }
@@ -20,7 +18,7 @@ MockCommandList::MockCommandList(std::shared_ptr<MockState> state, ListId id)
     : state_(std::move(state)), id_(id) {}
 
 void MockCommandList::fault(MessageId id, std::string message, uint64_t seq) {
-  if (status_.ok()) status_ = makeError(errorCodeFor(id), id, message);
+  if (status_.ok()) status_ = validationError(id, message);
   state_->report(id, std::move(message), seq, id_);
 }
 
@@ -35,6 +33,20 @@ void MockCommandList::checkBufferRange(const BufferRecord& buffer, uint64_t offs
           seq);
 }
 
+bool MockCommandList::passes(const Status& rule, uint64_t seq) {
+  if (rule.ok()) return true;
+  fault(MessageId(rule.error().id), rule.error().message, seq);
+  return false;
+}
+
+bool MockCommandList::bindingPasses(BindingType type, uint32_t binding, uint64_t offset, const char* call,
+                                    uint64_t seq) {
+  const DeviceLimits& limits = state_->limits;
+  if (!passes(checkBindingNumber(type, binding, limits, MockState::kLimitNames, call), seq)) return false;
+  if (type != BindingType::UniformBuffer && type != BindingType::StorageBuffer) return true;
+  return passes(checkBindingOffsetAlignment(type, offset, limits, MockState::kLimitNames, call), seq);
+}
+
 void MockCommandList::bindPipeline(PipelineHandle pipeline) {
   const uint64_t seq = record(BindPipelineCall{0, state_->ref(pipeline)});
   resolve(pipeline, "bindPipeline", seq);
@@ -45,6 +57,7 @@ void MockCommandList::bindVertexBuffer(uint32_t slot, BufferHandle buffer, uint6
   const Ref<BufferHandle> ref = state_->ref(buffer);
   const uint64_t seq = record(BindVertexBufferCall{0, slot, ref, offset});
   const std::string subject = bindingSubject("bindVertexBuffer", "slot", slot);
+  if (!passes(checkVertexSlot(slot, state_->limits, MockState::kLimitNames), seq)) return;
   if (const BufferRecord* b = resolve(buffer, subject, seq)) {
     if (!hasFlag(b->desc.usage, BufferUsage::Vertex))
       fault(MessageId::CmdWrongUsage,
@@ -65,7 +78,7 @@ void MockCommandList::bindIndexBuffer(BufferHandle buffer, IndexType type, uint6
             "bindIndexBuffer: " + describe(ref) + " lacks Index usage (has " +
                 bufferUsageString(b->desc.usage) + ")",
             seq);
-    checkBufferRange(*b, offset, 0, "bindIndexBuffer: " + describe(ref), seq);
+    passes(checkIndexBufferOffset(type, offset, b->desc), seq);
   }
   indexBuffer_ = buffer;
 }
@@ -81,6 +94,7 @@ void MockCommandList::bindUniformBuffer(uint32_t binding, BufferHandle buffer, u
             subject + ": " + describe(ref) + " lacks Uniform usage (has " + bufferUsageString(b->desc.usage) +
                 ")",
             seq);
+    bindingPasses(BindingType::UniformBuffer, binding, offset, "bindUniformBuffer", seq);
     checkBufferRange(*b, offset, size, subject + ": " + describe(ref), seq);
   }
   bindings_[binding] =
@@ -98,6 +112,7 @@ void MockCommandList::bindStorageBuffer(uint32_t binding, BufferHandle buffer, u
             subject + ": " + describe(ref) + " lacks Storage usage (has " + bufferUsageString(b->desc.usage) +
                 ")",
             seq);
+    bindingPasses(BindingType::StorageBuffer, binding, offset, "bindStorageBuffer", seq);
     checkBufferRange(*b, offset, size, subject + ": " + describe(ref), seq);
   }
   bindings_[binding] =
@@ -108,6 +123,7 @@ void MockCommandList::bindTexture(uint32_t binding, TextureHandle texture, Sampl
   const Ref<TextureHandle> ref = state_->ref(texture);
   const uint64_t seq = record(BindTextureCall{0, binding, ref, state_->ref(sampler)});
   const std::string subject = bindingSubject("bindTexture", "binding", binding);
+  if (!bindingPasses(BindingType::SampledTexture, binding, 0, "bindTexture", seq)) return;
   if (const TextureRecord* t = resolve(texture, subject, seq)) {
     if (!hasFlag(t->desc.usage, TextureUsage::Sampled))
       fault(MessageId::CmdWrongUsage,
@@ -125,6 +141,7 @@ void MockCommandList::bindStorageTexture(uint32_t binding, TextureHandle texture
   const Ref<TextureHandle> ref = state_->ref(texture);
   const uint64_t seq = record(BindStorageTextureCall{0, binding, ref, mipLevel});
   const std::string subject = bindingSubject("bindStorageTexture", "binding", binding);
+  if (!bindingPasses(BindingType::StorageTexture, binding, 0, "bindStorageTexture", seq)) return;
   if (const TextureRecord* t = resolve(texture, subject, seq)) {
     if (!hasFlag(t->desc.usage, TextureUsage::Storage))
       fault(MessageId::CmdWrongUsage,
@@ -132,7 +149,7 @@ void MockCommandList::bindStorageTexture(uint32_t binding, TextureHandle texture
                 textureUsageString(t->desc.usage) + ")",
             seq);
     if (mipLevel >= t->desc.mipLevels)
-      fault(MessageId::TextureBadMip,
+      fault(MessageId::CmdBadArgument,
             subject + ": mip " + std::to_string(mipLevel) + " of " + describe(ref) + ", which has " +
                 std::to_string(t->desc.mipLevels) + " levels",
             seq);
@@ -143,11 +160,8 @@ void MockCommandList::bindStorageTexture(uint32_t binding, TextureHandle texture
 
 void MockCommandList::pushUniforms(uint32_t binding, std::span<const std::byte> data) {
   const uint64_t seq = record(PushUniformsCall{0, binding, std::vector<std::byte>(data.begin(), data.end())});
-  if (data.size() > kMaxPushUniformBytes)
-    fault(MessageId::CmdUniformTooLarge,
-          bindingSubject("pushUniforms", "binding", binding) + ": " + std::to_string(data.size()) +
-              " bytes exceed the limit of " + std::to_string(kMaxPushUniformBytes),
-          seq);
+  passes(checkPushUniformsSize(binding, data.size()), seq);
+  bindingPasses(BindingType::UniformBuffer, binding, 0, "pushUniforms", seq);
   // Transient uniform memory: a uniform-buffer binding with no buffer behind it.
   bindings_[binding] =
       Bound{BindingType::UniformBuffer, {}, {}, {}, 0, data.size(), pass_ ? pass_->serial : 0};

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dermis/rhi/command_list.h"
+#include "dermis/rhi/validation/command_rules.h"
 #include "mock_state.h"
 #include "state_tracking.h"
 
@@ -162,6 +163,10 @@ class MockCommandList final : public CommandList {
   std::string passLabel() const;
   static std::string undefinedLoadMessage(const std::string& what);
   void checkNotAttachment(TextureHandle texture, const std::string& what, uint64_t seq);
+  // Whether a shared rule (validation/command_rules.h) holds; reports its error as a fault when not.
+  bool passes(const Status& rule, uint64_t seq);
+  // The binding number and (for buffers) offset alignment rules of the bind calls.
+  bool bindingPasses(BindingType type, uint32_t binding, uint64_t offset, const char* call, uint64_t seq);
   void checkBufferRange(const BufferRecord& buffer, uint64_t offset, uint64_t size, const std::string& what,
                         uint64_t seq);
   struct CheckedAttachment {
@@ -223,9 +228,11 @@ uint64_t MockCommandList::record(T call) {
 template <class H>
 auto* MockCommandList::resolve(H handle, const std::string& subject, uint64_t seq) {
   auto& registry = state_->registry<H>();
+  // A command refuses a null, destroyed or foreign handle alike: the list cannot use what the device does not
+  // hold now.
   if (std::optional<Problem> problem =
           state_->handleProblem(handle, subject, MessageId::CmdUseAfterDestroy)) {
-    fault(problem->id, std::move(problem->message), seq);
+    fault(MessageId::CmdUseAfterDestroy, std::move(problem->message), seq);
     return decltype(registry.get(handle))(nullptr);
   }
   uses<H>().note(handle);

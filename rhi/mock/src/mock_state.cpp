@@ -5,10 +5,40 @@
 
 namespace dermis::rhi::mock {
 
+namespace {
+
+// The minimum maxima of the OpenGL 4.5 specification. Buffer offsets are checked against the base alignment
+// of a std140 block (16 bytes) and of a std430 scalar (4), the least a device may ask; real devices may ask
+// up to 256, which the interface does not report.
+DeviceLimits limitsFor(const DeviceInfo& info) {
+  DeviceLimits limits;
+  limits.maxTextureSize = info.maxTextureSize;
+  limits.maxDrawBuffers = 8;
+  limits.maxVertexAttribs = 16;
+  limits.maxVertexBindings = 16;
+  limits.maxVertexStride = 2048;
+  limits.maxVertexOffset = 2047;
+  limits.maxTextureUnits = 80;
+  limits.maxImageUnits = 8;
+  limits.maxUniformBindings = 84;
+  limits.maxStorageBindings = 8;
+  limits.uniformAlignment = 16;
+  limits.storageAlignment = 4;
+  limits.maxComputeInvocations = info.maxComputeGroupSize;
+  limits.maxComputeGroups = {65535, 65535, 65535};
+  limits.maxAnisotropy = 16.0f;
+  limits.maxDebugMessageLength = 1024;
+  limits.maxDebugGroupDepth = 64;
+  return limits;
+}
+
+}  // namespace
+
 MockState::MockState(const MockDeviceDesc& desc) : info(desc.info), log(desc.log), injection(desc.faults) {
   info.backend = Backend::Mock;
   if (info.name.empty()) info.name = "Dermis mock device";
   if (info.version.empty()) info.version = "mock";
+  limits = limitsFor(info);
 }
 
 uint64_t MockState::record(RecordedCall call) {
@@ -50,7 +80,7 @@ Error MockState::failCall(uint64_t seq, MessageId id, std::string message, ListI
   else if (id != MessageId::DeviceLost)
     report(id, message, seq, list);
   setCallError(seq, id);
-  return makeError(errorCodeFor(id), id, std::move(message));
+  return validationError(id, std::move(message));
 }
 
 Error MockState::failLost(uint64_t seq, const char* call) {
@@ -81,95 +111,6 @@ void MockState::addBytes(uint64_t textureAdded, uint64_t bufferAdded) {
 void MockState::removeBytes(uint64_t textureRemoved, uint64_t bufferRemoved) {
   textureBytes -= textureRemoved;
   bufferBytes -= bufferRemoved;
-}
-
-ErrorCode errorCodeFor(MessageId id) {
-  switch (id) {
-    case MessageId::DeviceLost:
-      return ErrorCode::DeviceLost;
-    case MessageId::DeviceOutOfMemory:
-      return ErrorCode::OutOfMemory;
-    case MessageId::DeviceVersionTooLow:
-    case MessageId::DeviceNoVulkanDevice:
-    case MessageId::DeviceMissingFeature:
-    case MessageId::QueryUnsupported:
-      return ErrorCode::Unsupported;
-    case MessageId::ShaderCompileFailed:
-    case MessageId::ShaderLinkFailed:
-    case MessageId::ShaderNoSpirv:
-      return ErrorCode::ShaderCompile;
-    case MessageId::TextureUnsupportedFormat:
-    case MessageId::TextureFormatUsage:
-      return ErrorCode::UnsupportedFormat;
-    case MessageId::HandleNull:
-    case MessageId::HandleStale:
-    case MessageId::CmdUseAfterDestroy:
-      return ErrorCode::InvalidHandle;
-    case MessageId::BufferZeroSize:
-    case MessageId::BufferNoUsage:
-    case MessageId::BufferOutOfRange:
-    case MessageId::BufferInitialDataSize:
-    case MessageId::TextureZeroSize:
-    case MessageId::TextureTooLarge:
-    case MessageId::TextureBadMip:
-    case MessageId::TextureUploadSize:
-    case MessageId::TextureNoUsage:
-    case MessageId::TextureBlockAlignment:
-    case MessageId::SamplerInvalid:
-    case MessageId::ShaderEmpty:
-    case MessageId::ShaderWrongStage:
-    case MessageId::PipelineInvalid:
-    case MessageId::PipelineBindingConflict:
-    case MessageId::QueryPoolInvalid:
-    case MessageId::CmdCopyOutOfRange:
-    case MessageId::CmdQueryOutOfRange:
-    case MessageId::CmdUniformTooLarge:
-    case MessageId::CmdBadArgument:
-      return ErrorCode::InvalidArgument;
-    case MessageId::BufferNotReadable:
-    case MessageId::QueryNotReady:
-    case MessageId::CmdDrawWithoutPipeline:
-    case MessageId::CmdDispatchWithoutPipeline:
-    case MessageId::CmdPipelineKindMismatch:
-    case MessageId::CmdDrawOutsideRenderPass:
-    case MessageId::CmdDispatchInsideRenderPass:
-    case MessageId::CmdNestedRenderPass:
-    case MessageId::CmdEndWithoutBegin:
-    case MessageId::CmdUnclosedRenderPass:
-    case MessageId::CmdSampledWhileTarget:
-    case MessageId::CmdMissingTransition:
-    case MessageId::CmdWrongUsage:
-    case MessageId::CmdAttachmentFormatMismatch:
-    case MessageId::CmdAttachmentSizeMismatch:
-    case MessageId::CmdMissingBinding:
-    case MessageId::CmdBindingTypeMismatch:
-    case MessageId::CmdMissingVertexBuffer:
-    case MessageId::CmdMissingIndexBuffer:
-    case MessageId::CmdUnbalancedDebugLabel:
-    case MessageId::CmdFormatMismatch:
-    case MessageId::CmdListReused:
-      return ErrorCode::InvalidUsage;
-    // The GL backend's host-texture imports; the mock raises none of them.
-    case MessageId::GlImportWrongDevice:
-    case MessageId::GlImportNotTexture:
-    case MessageId::GlImportMismatch:
-      return ErrorCode::InvalidArgument;
-    case MessageId::GlImportChanged:
-      return ErrorCode::InvalidUsage;
-    // The Vulkan backend's host-image checks and validation-layer reports; the mock raises none of them.
-    case MessageId::CmdHostImageInvalid:
-      return ErrorCode::InvalidUsage;
-    case MessageId::DeviceValidationMessage:
-      return ErrorCode::Backend;
-    case MessageId::None:
-    case MessageId::DeviceLoaderFailed:
-    case MessageId::DeviceBackendError:
-    case MessageId::DeviceDebugMessage:
-    case MessageId::DeviceInfo:
-    case MessageId::DeviceContextFailed:
-      return ErrorCode::Backend;
-  }
-  return ErrorCode::Backend;
 }
 
 }  // namespace dermis::rhi::mock

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "dermis/rhi/mock/mock_device.h"
+#include "dermis/rhi/validation/device_limits.h"
+#include "dermis/rhi/validation/error_codes.h"
 #include "registry.h"
 
 namespace dermis::rhi::mock {
@@ -63,9 +65,6 @@ inline std::vector<std::byte>& materialize(BufferRecord& buffer) {
   if (buffer.bytes.empty()) buffer.bytes.resize(size_t(buffer.desc.size));
   return buffer.bytes;
 }
-
-// The ErrorCode an error with this id is returned with.
-ErrorCode errorCodeFor(MessageId id);
 
 template <class H>
 constexpr const char* handleKindName() {
@@ -165,6 +164,12 @@ class MockState {
   void removeBytes(uint64_t textureBytes, uint64_t bufferBytes);
 
   DeviceInfo info;
+  // What the shared rules (validation/command_rules.h) check against: info's texture size and compute group
+  // size, and for the rest the least every OpenGL 4.5 context offers, so what passes here passes on any.
+  DeviceLimits limits;
+  static constexpr LimitNames kLimitNames{"device",          "maxTextureSize",           "maxVertexAttribs",
+                                          "maxVertexStride", "maxComputeWorkGroupCount", "the label stack",
+                                          "the label stack"};
   LogCallback log;
   FaultInjection injection;
   uint32_t allocationsSinceArmed = 0;

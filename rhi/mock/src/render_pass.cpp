@@ -27,7 +27,7 @@ std::optional<MockCommandList::CheckedAttachment> MockCommandList::checkAttachme
               ")",
           seq);
   if (mipLevel >= t->desc.mipLevels)
-    fault(MessageId::TextureBadMip,
+    fault(MessageId::CmdBadArgument,
           what + ": mip " + std::to_string(mipLevel) + " of " + std::to_string(t->desc.mipLevels) + " levels",
           seq);
   // Clear and DontCare need no prior contents, but every attachment must be transitioned for writing.

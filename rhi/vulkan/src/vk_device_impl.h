@@ -24,7 +24,7 @@ namespace dermis::rhi::vulkan {
 
 // What the device can do, queried once so recording validates without touching Vulkan: the limits both
 // backends record with, and what only Vulkan needs.
-struct Limits : common::DeviceLimits {
+struct Limits : DeviceLimits {
   float timestampPeriod = 1.0f;  // nanoseconds per tick
   uint64_t nonCoherentAtomSize = 1;
 };
@@ -122,7 +122,7 @@ class VulkanDevice final : public Device {
   Result<TextureHandle> importImage(const HostImage& image);
 
   // -- backend internals --
-  static constexpr common::LimitNames kLimitNames{"device",
+  static constexpr LimitNames kLimitNames{"device",
                                                   "maxImageDimension2D",
                                                   "maxVertexInputAttributes",
                                                   "maxVertexInputBindingStride",

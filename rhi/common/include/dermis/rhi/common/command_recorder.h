@@ -12,7 +12,7 @@
 
 #include "dermis/rhi/command_list.h"
 #include "dermis/rhi/common/commands.h"
-#include "dermis/rhi/common/device_limits.h"
+#include "dermis/rhi/validation/device_limits.h"
 
 namespace dermis::rhi::common {
 
@@ -121,7 +121,9 @@ class CommandRecorder : public CommandList {
   std::optional<uint32_t> find(QueryPoolHandle h) const { return timestampCount(h); }
 
   bool recording() const { return !failed_ && !sealed_; }
-  void fail(ErrorCode code, MessageId id, std::string message);
+  void fail(MessageId id, std::string message);
+  // Whether a shared rule (validation/command_rules.h) holds; fails with its error when not.
+  bool passes(Status rule);
   // What find() knows of the live object, recorded for the submit-time check; otherwise fails with
   // CmdUseAfterDestroy.
   template <class HandleT>
@@ -139,10 +141,8 @@ class CommandRecorder : public CommandList {
   template <class HandleT>
   Status checkLive(const std::vector<HandleT>& handles, const char* kind) const;
 
-  bool checkBindingNumber(BindingType type, uint32_t binding, const char* call);
   void bindBufferRange(BindingType type, uint32_t binding, BufferHandle buffer, uint64_t offset,
                        uint64_t size, const char* call);
-  bool checkNotInPass(const char* call);
   // The bound pipeline, when it is of the right kind and its bindings and vertex buffers are all present.
   const PipelineInterface* pipelineFor(bool compute, const char* call);
   bool checkBindings(const PipelineInterface& pipeline, const char* call);

@@ -10,11 +10,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "dermis/rhi/common/device_limits.h"
 #include "dermis/rhi/common/object_lookup.h"
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/format.h"
 #include "dermis/rhi/result.h"
+#include "dermis/rhi/validation/device_limits.h"
 
 namespace dermis::rhi::common {
 

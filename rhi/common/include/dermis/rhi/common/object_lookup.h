@@ -6,6 +6,7 @@
 
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
+#include "dermis/rhi/validation/error_codes.h"
 
 namespace dermis::rhi::common {
 
@@ -18,8 +19,9 @@ template <class DeviceT, class HandleT>
 auto findObject(DeviceT& device, HandleT handle, const char* kind, std::string_view call)
     -> Result<decltype(device.object(handle))> {
   if (auto* object = device.object(handle)) return object;
-  return makeError(ErrorCode::InvalidHandle, handle.isNull() ? MessageId::HandleNull : MessageId::HandleStale,
-                   std::string(call) + ": " + (handle.isNull() ? "null " : "stale ") + kind + " handle");
+  return validationError(
+      handle.isNull() ? MessageId::HandleNull : MessageId::HandleStale,
+      std::string(call) + ": " + (handle.isNull() ? "null " : "stale ") + kind + " handle");
 }
 
 // The shader for one stage slot of a pipeline description ("vertexShader"), or an error when it is not live
@@ -29,9 +31,9 @@ auto stageShader(DeviceT& device, ShaderHandle handle, ShaderStage stage, const 
                  const std::string& name) -> Result<decltype(device.object(handle))> {
   DERMIS_ASSIGN_OR_RETURN(auto* shader, findObject(device, handle, "shader", name + " " + slot));
   if (shader->stage != stage)
-    return makeError(ErrorCode::InvalidArgument, MessageId::ShaderWrongStage,
-                     name + ": " + slot + " is " + shaderStageName(shader->stage) + " shader " +
-                         shader->debugName + ", expected a " + shaderStageName(stage) + " shader");
+    return validationError(MessageId::ShaderWrongStage,
+                           name + ": " + slot + " is " + shaderStageName(shader->stage) + " shader " +
+                               shader->debugName + ", expected a " + shaderStageName(stage) + " shader");
   return shader;
 }
 

@@ -1,11 +1,12 @@
-// What a device can do, as both backends query it once at creation, so recording and create-time checks
-// validate without touching the API, and the names each backend gives those limits in messages.
+// The backend facts the validation rules read: what a device can do, as each backend queries it once at
+// creation (the mock states its own), so recording and create-time checks validate without touching the
+// API, and the names each backend gives those limits in messages.
 #pragma once
 
 #include <array>
 #include <cstdint>
 
-namespace dermis::rhi::common {
+namespace dermis::rhi {
 
 struct DeviceLimits {
   uint32_t maxTextureSize = 0;
@@ -39,4 +40,4 @@ struct LimitNames {
   const char* labelLimit;        // what beginDebugLabel would overflow
 };
 
-}  // namespace dermis::rhi::common
+}  // namespace dermis::rhi
