@@ -21,3 +21,9 @@ target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl
 dermis_add_test(dermis_gl_host_tests LABEL gl
   SOURCES host_state_test.cpp
   LIBRARIES dermis::gl_host dermis::egl dermis::glad)
+
+# One fault table over the mock and a GL device: the same message id and error code for every fault, so the
+# mock's unit tests assert what the real backends enforce.
+dermis_add_test(dermis_validation_parity_tests LABEL gl
+  SOURCES validation_parity_test.cpp
+  LIBRARIES dermis::rhi_mock dermis::rhi_gl dermis::egl)
