@@ -21,6 +21,6 @@ add_library(dermis_rhi_gl STATIC
 add_library(dermis::rhi_gl ALIAS dermis_rhi_gl)
 target_include_directories(dermis_rhi_gl
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")
 target_link_libraries(dermis_rhi_gl PUBLIC dermis::rhi PRIVATE dermis::rhi_common dermis::glad)
 dermis_set_warnings(dermis_rhi_gl)

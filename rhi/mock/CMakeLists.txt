@@ -16,6 +16,6 @@ add_library(dermis_rhi_mock STATIC
 add_library(dermis::rhi_mock ALIAS dermis_rhi_mock)
 target_include_directories(dermis_rhi_mock
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")
 target_link_libraries(dermis_rhi_mock PUBLIC dermis::rhi PRIVATE dermis::rhi_validation)
 dermis_set_warnings(dermis_rhi_mock)

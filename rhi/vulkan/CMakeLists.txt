@@ -18,6 +18,6 @@ add_library(dermis_rhi_vulkan STATIC
 add_library(dermis::rhi_vulkan ALIAS dermis_rhi_vulkan)
 target_include_directories(dermis_rhi_vulkan
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")
 target_link_libraries(dermis_rhi_vulkan PUBLIC dermis::rhi Vulkan::Vulkan PRIVATE dermis::rhi_common)
 dermis_set_warnings(dermis_rhi_vulkan)

@@ -14,7 +14,7 @@ dermis_add_test(dermis_gl_tests LABEL gl
     shader_test.cpp
   LIBRARIES dermis::rhi_gl dermis::egl dermis::glad)
 # shader_test.cpp checks the log translation for other drivers' formats through the backend's private header.
-target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl/src")
+target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl/src" "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")
 
 # A host's GL context around a whole Dermis frame: every piece of state a host can set comes back unchanged,
 # and host state does not leak into the rendering (dermis::gl_host's state snapshot and imported targets).

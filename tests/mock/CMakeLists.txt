@@ -3,10 +3,13 @@
 dermis_add_test(dermis_rhi_core_tests LABEL unit
   SOURCES rhi_core_test.cpp
   LIBRARIES dermis::rhi)
+# The handle pools are the backends' private header.
+target_include_directories(dermis_rhi_core_tests PRIVATE "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")
 
 dermis_add_test(dermis_rhi_common_tests LABEL unit
   SOURCES command_recorder_test.cpp
   LIBRARIES dermis::rhi_common)
+target_include_directories(dermis_rhi_common_tests PRIVATE "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")
 
 dermis_add_test(dermis_rhi_mock_tests LABEL unit
   SOURCES
@@ -21,3 +24,4 @@ dermis_add_test(dermis_rhi_mock_tests LABEL unit
 dermis_add_test(dermis_rhi_handle_wrap_tests LABEL slow
   SOURCES handle_wrap_test.cpp
   LIBRARIES dermis::rhi)
+target_include_directories(dermis_rhi_handle_wrap_tests PRIVATE "${DERMIS_RHI_INTERNAL_INCLUDE_DIR}")

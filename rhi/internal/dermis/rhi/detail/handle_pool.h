@@ -1,5 +1,5 @@
 // Backend-side storage behind typed handles: slots with generations, so a stale or foreign handle is
-// detected instead of silently reaching another object. Not part of the public surface hosts use.
+// detected instead of silently reaching another object. Private to the backends: never installed.
 #pragma once
 
 #include <cstdint>
