@@ -502,6 +502,102 @@ std::vector<FaultCase> workFaults() {
   };
 }
 
+std::vector<FaultCase> labelAndUsageFaults() {
+  return {
+      {"labels nested beyond the stack", MessageId::CmdBadArgument, ErrorCode::InvalidArgument,
+       recording([](CommandList& l, const Objects&) {
+         for (int i = 0; i < 100; ++i) l.beginDebugLabel("deep");
+       })},
+      {"endDebugLabel closing a label opened before the pass", MessageId::CmdUnbalancedDebugLabel,
+       ErrorCode::InvalidUsage, recording([](CommandList& l, const Objects& o) {
+         l.beginDebugLabel("outer");
+         beginDrawing(l, o);
+         l.endDebugLabel();
+       })},
+      {"endRenderPass with a label of the pass open", MessageId::CmdUnbalancedDebugLabel,
+       ErrorCode::InvalidUsage, recording([](CommandList& l, const Objects& o) {
+         beginDrawing(l, o);
+         l.beginDebugLabel("inner");
+         l.endRenderPass();
+       })},
+      {"label left open", MessageId::CmdUnbalancedDebugLabel, ErrorCode::InvalidUsage,
+       recording([](CommandList& l, const Objects&) { l.beginDebugLabel("open"); })},
+      {"negative viewport", MessageId::CmdBadArgument, ErrorCode::InvalidArgument,
+       recording([](CommandList& l, const Objects&) {
+         l.setViewport({0, 0, -1, 4});
+       })},
+      {"storage buffer without Storage usage", MessageId::CmdWrongUsage, ErrorCode::InvalidUsage,
+       recording([](CommandList& l, const Objects& o) { l.bindStorageBuffer(0, o.uniforms); })},
+      {"sampled texture without Sampled usage", MessageId::CmdWrongUsage, ErrorCode::InvalidUsage,
+       recording([](CommandList& l, const Objects& o) { l.bindTexture(1, o.storageImage, o.sampler); })},
+      {"storage image without Storage usage", MessageId::CmdWrongUsage, ErrorCode::InvalidUsage,
+       recording([](CommandList& l, const Objects& o) { l.bindStorageTexture(0, o.image); })},
+      {"texture copy across mip counts", MessageId::CmdCopyOutOfRange, ErrorCode::InvalidArgument,
+       [](Device& d, const Objects& o) {
+         auto other = d.createTexture({16, 16, 2, Format::RGBA8, TextureUsage::CopyDst, "other"});
+         if (!other.ok()) return Status(other.error());
+         return recording([&](CommandList& l, const Objects&) {
+           l.transition(o.image, ResourceState::CopySrc);
+           l.transition(other.value(), ResourceState::CopyDst);
+           l.copyTexture(o.image, other.value());
+         })(d, o);
+       }},
+      {"readBuffer of a buffer without Readback", MessageId::BufferNotReadable, ErrorCode::InvalidUsage,
+       [](Device& d, const Objects& o) {
+         std::vector<std::byte> out(4);
+         return d.readBuffer(o.src, 0, out);
+       }},
+      {"compute pipeline of a vertex shader", MessageId::ShaderWrongStage, ErrorCode::InvalidArgument,
+       [](Device& d, const Objects& o) {
+         return statusOf(d.createComputePipeline({o.vertex, {}, "p"}));
+       }},
+      {"pipeline of a destroyed shader", MessageId::HandleStale, ErrorCode::InvalidHandle,
+       [](Device& d, const Objects&) {
+         auto shader = d.createShader({ShaderStage::Compute, "gone.comp", kComputeSource, {}, {}});
+         if (!shader.ok()) return Status(shader.error());
+         d.destroy(shader.value());
+         return statusOf(d.createComputePipeline({shader.value(), {}, "p"}));
+       }},
+      {"vertex attribute location declared twice", MessageId::PipelineInvalid, ErrorCode::InvalidArgument,
+       [](Device& d, const Objects& o) {
+         GraphicsPipelineDesc desc;
+         desc.vertexShader = o.vertex;
+         desc.fragmentShader = o.fragment;
+         desc.vertexBuffers = {{12, false}};
+         desc.vertexAttributes = {{0, 0, VertexFormat::Float3, 0}, {0, 0, VertexFormat::Float3, 0}};
+         desc.colorFormats = {Format::RGBA8};
+         desc.bindings = {{0, BindingType::UniformBuffer}, {1, BindingType::SampledTexture}};
+         return statusOf(d.createGraphicsPipeline(desc));
+       }},
+      {"vertex attribute of a missing buffer slot", MessageId::PipelineInvalid, ErrorCode::InvalidArgument,
+       [](Device& d, const Objects& o) {
+         GraphicsPipelineDesc desc;
+         desc.vertexShader = o.vertex;
+         desc.fragmentShader = o.fragment;
+         desc.vertexBuffers = {{12, false}};
+         desc.vertexAttributes = {{0, 1, VertexFormat::Float3, 0}};
+         desc.colorFormats = {Format::RGBA8};
+         desc.bindings = {{0, BindingType::UniformBuffer}, {1, BindingType::SampledTexture}};
+         return statusOf(d.createGraphicsPipeline(desc));
+       }},
+      {"depth attachment of a colour format", MessageId::PipelineInvalid, ErrorCode::InvalidArgument,
+       [](Device& d, const Objects& o) {
+         GraphicsPipelineDesc desc;
+         desc.vertexShader = o.vertex;
+         desc.fragmentShader = o.fragment;
+         desc.colorFormats = {Format::RGBA8};
+         desc.depthFormat = Format::RGBA8;
+         return statusOf(d.createGraphicsPipeline(desc));
+       }},
+      {"copy of 0 bytes", MessageId::CmdBadArgument, ErrorCode::InvalidArgument,
+       recording([](CommandList& l, const Objects& o) {
+         l.transition(o.src, ResourceState::CopySrc);
+         l.transition(o.dst, ResourceState::CopyDst);
+         l.copyBuffer(o.src, 0, o.dst, 0, 0);
+       })},
+  };
+}
+
 std::vector<FaultCase> submitFaults() {
   return {
       {"list submitted twice", MessageId::CmdListReused, ErrorCode::InvalidUsage,
@@ -530,7 +626,8 @@ std::vector<FaultCase> submitFaults() {
 
 std::vector<FaultCase> faultTable() {
   std::vector<FaultCase> table;
-  for (auto part : {creationFaults, transferFaults, passFaults, bindingFaults, workFaults, submitFaults})
+  for (auto part : {creationFaults, transferFaults, passFaults, bindingFaults, workFaults,
+                    labelAndUsageFaults, submitFaults})
     for (FaultCase& c : part()) table.push_back(std::move(c));
   return table;
 }

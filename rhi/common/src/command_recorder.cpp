@@ -152,17 +152,14 @@ void CommandRecorder::beginRenderPass(const RenderPassDesc& desc) {
 void CommandRecorder::endRenderPass() {
   if (!recording()) return;
   if (!pass_) return fail(MessageId::CmdEndWithoutBegin, "endRenderPass without beginRenderPass");
-  if (labelDepth_ != pass_->labelDepth)
-    return fail(MessageId::CmdUnbalancedDebugLabel,
-                "endRenderPass: a debug label opened inside the pass is still open");
+  if (!passes(checkPassLabelsClosed(labelDepth_, pass_->labelDepth))) return;
   pass_.reset();
   recorded_.commands.push_back(cmd::EndRenderPass{});
 }
 
 void CommandRecorder::setViewport(const Viewport& viewport) {
   if (!recording()) return;
-  if (!(viewport.width >= 0 && viewport.height >= 0))
-    return fail(MessageId::CmdBadArgument, "setViewport: negative width or height");
+  if (!passes(checkViewport(viewport))) return;
   recorded_.commands.push_back(cmd::SetViewport{viewport});
 }
 
@@ -434,6 +431,7 @@ void CommandRecorder::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHan
                                                   str(srcOffset) + " of " + str(from->size) + " to offset " +
                                                   str(dstOffset) + " of " + str(to->size) +
                                                   " is out of range");
+  if (!passes(checkCopySize(size))) return;
   if (src == dst && srcOffset < dstOffset + size && dstOffset < srcOffset + size)
     return fail(MessageId::CmdBadArgument,
                 "copyBuffer: source and destination ranges overlap in the same buffer");
@@ -513,9 +511,7 @@ void CommandRecorder::writeTimestamp(QueryPoolHandle pool, uint32_t index) {
 void CommandRecorder::beginDebugLabel(std::string_view label) {
   if (!recording()) return;
   // Two groups stay free: a render pass's own label, and whatever the host pushed around submit.
-  if (labelDepth_ + 3 >= limits_.maxDebugGroupDepth)
-    return fail(MessageId::CmdBadArgument,
-                std::string("beginDebugLabel: labels nest deeper than ") + names_.labelLimit);
+  if (!passes(checkLabelDepth(labelDepth_, limits_, names_))) return;
   const size_t size = std::min<size_t>(label.size(), limits_.maxDebugMessageLength - 1);
   recorded_.commands.push_back(cmd::BeginDebugLabel{uint32_t(recorded_.labels.size()), uint32_t(size)});
   recorded_.labels.append(label.substr(0, size));
@@ -524,10 +520,8 @@ void CommandRecorder::beginDebugLabel(std::string_view label) {
 
 void CommandRecorder::endDebugLabel() {
   if (!recording()) return;
-  if (labelDepth_ == 0 || (pass_ && labelDepth_ == pass_->labelDepth))
-    return fail(MessageId::CmdUnbalancedDebugLabel,
-                pass_ ? "endDebugLabel inside a render pass closes a label opened before the pass"
-                      : "endDebugLabel without beginDebugLabel");
+  const std::optional<uint32_t> labelsAtPassBegin = pass_ ? std::optional(pass_->labelDepth) : std::nullopt;
+  if (!passes(checkEndDebugLabel(labelDepth_, labelsAtPassBegin))) return;
   --labelDepth_;
   recorded_.commands.push_back(cmd::EndDebugLabel{});
 }

@@ -40,7 +40,7 @@ void MockCommandList::copyBuffer(BufferHandle src, uint64_t srcOffset, BufferHan
   check(hasFlag(d->desc.usage, BufferUsage::CopyDst), MessageId::CmdWrongUsage,
         "copyBuffer: destination " + describe(dstRef) + " lacks CopyDst usage (has " +
             bufferUsageString(d->desc.usage) + ")");
-  check(size != 0, MessageId::CmdBadArgument, "copyBuffer: size is 0");
+  valid = passes(checkCopySize(size), seq) && valid;
   check(fits(srcOffset, size, s->desc.size), MessageId::CmdCopyOutOfRange,
         "copyBuffer: source range " + rangeText(srcOffset, size) + " exceeds " + describe(srcRef) + " of " +
             std::to_string(s->desc.size) + " bytes");
@@ -158,11 +158,16 @@ void MockCommandList::copyTexture(TextureHandle src, TextureHandle dst) {
           "copyTexture: source " + describe(srcRef) + " is " + formatName(s->desc.format) + ", destination " +
               describe(dstRef) + " is " + formatName(d->desc.format),
           seq);
-  if (s->desc.width != d->desc.width || s->desc.height != d->desc.height)
+  // Whole textures are copied: every level of one size.
+  auto extent = [](const TextureDesc& t) {
+    return std::to_string(t.width) + "x" + std::to_string(t.height) + " with " + std::to_string(t.mipLevels) +
+           " mip levels";
+  };
+  if (s->desc.width != d->desc.width || s->desc.height != d->desc.height ||
+      s->desc.mipLevels != d->desc.mipLevels)
     fault(MessageId::CmdCopyOutOfRange,
-          "copyTexture: source " + describe(srcRef) + " is " + std::to_string(s->desc.width) + "x" +
-              std::to_string(s->desc.height) + ", destination " + describe(dstRef) + " is " +
-              std::to_string(d->desc.width) + "x" + std::to_string(d->desc.height),
+          "copyTexture: source " + describe(srcRef) + " is " + extent(s->desc) + ", destination " +
+              describe(dstRef) + " is " + extent(d->desc),
           seq);
   requireState(src, StateNeed::of(ResourceState::CopySrc), seq, "copyTexture: source " + describe(srcRef));
   requireState(dst, StateNeed::of(ResourceState::CopyDst), seq,

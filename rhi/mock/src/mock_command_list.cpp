@@ -212,8 +212,8 @@ void MockCommandList::writeTimestamp(QueryPoolHandle pool, uint32_t index) {
 }
 
 void MockCommandList::beginDebugLabel(std::string_view label) {
-  record(BeginDebugLabelCall{0, std::string(label)});
-  ++labelDepth_;
+  const uint64_t seq = record(BeginDebugLabelCall{0, std::string(label)});
+  if (passes(checkLabelDepth(labelDepth_, state_->limits, MockState::kLimitNames), seq)) ++labelDepth_;
 }
 
 void MockCommandList::endDebugLabel() {
@@ -222,6 +222,7 @@ void MockCommandList::endDebugLabel() {
     fault(MessageId::CmdUnbalancedDebugLabel, "endDebugLabel: no debug label is open", seq);
     return;
   }
+  if (pass_ && !passes(checkEndDebugLabel(labelDepth_, pass_->labelDepth), seq)) return;
   --labelDepth_;
 }
 

@@ -91,6 +91,7 @@ class MockCommandList final : public CommandList {
     std::vector<Attachment> colors;
     std::optional<Attachment> depth;
     uint32_t serial = 0;
+    uint32_t labelDepth = 0;  // labels open when the pass began
   };
 
   // Data operations run at submit, in recording order.

@@ -52,7 +52,7 @@ void MockCommandList::beginRenderPass(const RenderPassDesc& desc) {
   if (desc.colors.empty() && desc.depth.texture.isNull())
     fault(MessageId::CmdBadArgument, subject + ": the render pass has no attachments", seq);
 
-  ActivePass pass{desc.debugName, {}, std::nullopt, ++passCount_};
+  ActivePass pass{desc.debugName, {}, std::nullopt, ++passCount_, labelDepth_};
   // All attachments must have one size; the first valid one sets it.
   std::optional<CheckedAttachment> first;
   std::string firstLabel;
@@ -90,6 +90,7 @@ void MockCommandList::endRenderPass() {
     fault(MessageId::CmdEndWithoutBegin, "endRenderPass: no render pass is open", seq);
     return;
   }
+  passes(checkPassLabelsClosed(labelDepth_, pass_->labelDepth), seq);
   auto stored = [&](const Attachment& a) {
     if (a.texture.isNull()) return;
     if (a.store == StoreOp::Store)
@@ -103,7 +104,7 @@ void MockCommandList::endRenderPass() {
 }
 
 void MockCommandList::setViewport(const Viewport& viewport) {
-  record(SetViewportCall{0, viewport});
+  passes(checkViewport(viewport), record(SetViewportCall{0, viewport}));
 }
 
 void MockCommandList::setScissor(const Rect& rect) {

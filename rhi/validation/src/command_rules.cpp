@@ -70,6 +70,36 @@ Status checkPushUniformsSize(uint32_t binding, size_t bytes) {
                                                             "-byte limit; use a uniform buffer");
 }
 
+Status checkViewport(const Viewport& viewport) {
+  if (viewport.width >= 0 && viewport.height >= 0) return okStatus();
+  return validationError(MessageId::CmdBadArgument, "setViewport: negative width or height");
+}
+
+Status checkCopySize(uint64_t size) {
+  if (size != 0) return okStatus();
+  return validationError(MessageId::CmdBadArgument, "copyBuffer: size is 0");
+}
+
+Status checkLabelDepth(uint32_t openLabels, const DeviceLimits& limits, const LimitNames& names) {
+  if (openLabels + 3 < limits.maxDebugGroupDepth) return okStatus();
+  return validationError(MessageId::CmdBadArgument,
+                         std::string("beginDebugLabel: labels nest deeper than ") + names.labelLimit);
+}
+
+Status checkEndDebugLabel(uint32_t openLabels, std::optional<uint32_t> labelsAtPassBegin) {
+  if (openLabels != 0 && openLabels != labelsAtPassBegin) return okStatus();
+  return validationError(MessageId::CmdUnbalancedDebugLabel,
+                         labelsAtPassBegin
+                             ? "endDebugLabel inside a render pass closes a label opened before the pass"
+                             : "endDebugLabel without beginDebugLabel");
+}
+
+Status checkPassLabelsClosed(uint32_t openLabels, uint32_t labelsAtPassBegin) {
+  if (openLabels == labelsAtPassBegin) return okStatus();
+  return validationError(MessageId::CmdUnbalancedDebugLabel,
+                         "endRenderPass: a debug label opened inside the pass is still open");
+}
+
 Status checkDispatchGroups(uint32_t x, uint32_t y, uint32_t z, const DeviceLimits& limits,
                            const LimitNames& names) {
   const auto& limit = limits.maxComputeGroups;

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
@@ -29,6 +30,18 @@ Status checkVertexSlot(uint32_t slot, const DeviceLimits& limits, const LimitNam
 Status checkIndexBufferOffset(IndexType type, uint64_t offset, const BufferDesc& buffer);
 // 1 to kMaxPushUniformBytes bytes.
 Status checkPushUniformsSize(uint32_t binding, size_t bytes);
+// A viewport has no negative extent.
+Status checkViewport(const Viewport& viewport);
+// A buffer copy moves at least one byte (Vulkan requires it of every region).
+Status checkCopySize(uint64_t size);
+// beginDebugLabel with `openLabels` open: two groups of the device's stack stay free, for a render pass's own
+// label and for whatever the host pushed around submit.
+Status checkLabelDepth(uint32_t openLabels, const DeviceLimits& limits, const LimitNames& names);
+// endDebugLabel closes an open label; inside a render pass, one opened inside it (`labelsAtPassBegin` were
+// open when the pass began; nullopt outside a pass).
+Status checkEndDebugLabel(uint32_t openLabels, std::optional<uint32_t> labelsAtPassBegin);
+// endRenderPass: every label opened inside the pass is closed.
+Status checkPassLabelsClosed(uint32_t openLabels, uint32_t labelsAtPassBegin);
 Status checkDispatchGroups(uint32_t x, uint32_t y, uint32_t z, const DeviceLimits& limits,
                            const LimitNames& names);
 
