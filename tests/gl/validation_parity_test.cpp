@@ -522,6 +522,11 @@ std::vector<FaultCase> labelAndUsageFaults() {
        })},
       {"label left open", MessageId::CmdUnbalancedDebugLabel, ErrorCode::InvalidUsage,
        recording([](CommandList& l, const Objects&) { l.beginDebugLabel("open"); })},
+      {"texture put in a buffer state", MessageId::CmdBadArgument, ErrorCode::InvalidArgument,
+       recording(
+           [](CommandList& l, const Objects& o) { l.transition(o.image, ResourceState::VertexBuffer); })},
+      {"buffer put in a texture state", MessageId::CmdBadArgument, ErrorCode::InvalidArgument,
+       recording([](CommandList& l, const Objects& o) { l.transition(o.src, ResourceState::RenderTarget); })},
       {"negative viewport", MessageId::CmdBadArgument, ErrorCode::InvalidArgument,
        recording([](CommandList& l, const Objects&) {
          l.setViewport({0, 0, -1, 4});

@@ -489,12 +489,16 @@ void CommandRecorder::copyTexture(TextureHandle src, TextureHandle dst) {
 // ---- synchronisation and instrumentation ------------------------------------------------------------------
 
 void CommandRecorder::transition(TextureHandle texture, ResourceState state) {
-  if (!recording() || !use(texture, "texture", "transition")) return;
+  if (!recording()) return;
+  const TextureDesc* object = use(texture, "texture", "transition");
+  if (!object || !passes(checkTextureTransition(state, describe("texture", object->debugName)))) return;
   recorded_.commands.push_back(cmd::TransitionTexture{texture, state});
 }
 
 void CommandRecorder::transition(BufferHandle buffer, ResourceState state) {
-  if (!recording() || !use(buffer, "buffer", "transition")) return;
+  if (!recording()) return;
+  const BufferDesc* object = use(buffer, "buffer", "transition");
+  if (!object || !passes(checkBufferTransition(state, describe("buffer", object->debugName)))) return;
   recorded_.commands.push_back(cmd::TransitionBuffer{buffer, state});
 }
 

@@ -171,13 +171,7 @@ void MockCommandList::transition(TextureHandle texture, ResourceState state) {
   const Ref<TextureHandle> ref = state_->ref(texture);
   const uint64_t seq = record(TransitionTextureCall{0, ref, state});
   if (!resolve(texture, "transition", seq)) return;
-  if (state == ResourceState::VertexBuffer || state == ResourceState::IndexBuffer ||
-      state == ResourceState::UniformBuffer) {
-    fault(MessageId::CmdBadArgument,
-          "transition: " + describe(ref) + " cannot be in " + resourceStateName(state) + ", a buffer state",
-          seq);
-    return;
-  }
+  if (!passes(checkTextureTransition(state, describe(ref)), seq)) return;
   textureStates_.transition(texture, state);
   // Transitioning to Undefined tells the driver the contents may be dropped.
   if (state == ResourceState::Undefined) contents_.discarded(texture);
@@ -187,12 +181,7 @@ void MockCommandList::transition(BufferHandle buffer, ResourceState state) {
   const Ref<BufferHandle> ref = state_->ref(buffer);
   const uint64_t seq = record(TransitionBufferCall{0, ref, state});
   if (!resolve(buffer, "transition", seq)) return;
-  if (state == ResourceState::RenderTarget || state == ResourceState::DepthWrite) {
-    fault(MessageId::CmdBadArgument,
-          "transition: " + describe(ref) + " cannot be in " + resourceStateName(state) + ", a texture state",
-          seq);
-    return;
-  }
+  if (!passes(checkBufferTransition(state, describe(ref)), seq)) return;
   bufferStates_.transition(buffer, state);
 }
 

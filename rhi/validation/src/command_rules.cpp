@@ -100,6 +100,20 @@ Status checkPassLabelsClosed(uint32_t openLabels, uint32_t labelsAtPassBegin) {
                          "endRenderPass: a debug label opened inside the pass is still open");
 }
 
+Status checkTextureTransition(ResourceState state, const std::string& what) {
+  if (state != ResourceState::VertexBuffer && state != ResourceState::IndexBuffer &&
+      state != ResourceState::UniformBuffer)
+    return okStatus();
+  return validationError(MessageId::CmdBadArgument, "transition: " + what + " cannot be in " +
+                                                        resourceStateName(state) + ", a buffer state");
+}
+
+Status checkBufferTransition(ResourceState state, const std::string& what) {
+  if (state != ResourceState::RenderTarget && state != ResourceState::DepthWrite) return okStatus();
+  return validationError(MessageId::CmdBadArgument, "transition: " + what + " cannot be in " +
+                                                        resourceStateName(state) + ", a texture state");
+}
+
 Status checkDispatchGroups(uint32_t x, uint32_t y, uint32_t z, const DeviceLimits& limits,
                            const LimitNames& names) {
   const auto& limit = limits.maxComputeGroups;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
@@ -42,6 +43,10 @@ Status checkLabelDepth(uint32_t openLabels, const DeviceLimits& limits, const Li
 Status checkEndDebugLabel(uint32_t openLabels, std::optional<uint32_t> labelsAtPassBegin);
 // endRenderPass: every label opened inside the pass is closed.
 Status checkPassLabelsClosed(uint32_t openLabels, uint32_t labelsAtPassBegin);
+// A texture is never put in a buffer state (VertexBuffer, IndexBuffer, UniformBuffer), nor a buffer in a
+// texture state (RenderTarget, DepthWrite). `what` names the resource ("texture 'albedo'").
+Status checkTextureTransition(ResourceState state, const std::string& what);
+Status checkBufferTransition(ResourceState state, const std::string& what);
 Status checkDispatchGroups(uint32_t x, uint32_t y, uint32_t z, const DeviceLimits& limits,
                            const LimitNames& names);
 
