@@ -12,7 +12,7 @@ set(DERMIS_INSTALL_SHADERDIR "${CMAKE_INSTALL_DATADIR}/dermis/shaders")
 # Component -> its libraries, private ones included (the libraries are static, so a consumer links the whole
 # chain), and its public header trees. core is always loaded; the others need core (glfw also gl).
 set(dermis_component_core_targets
-    dermis_foundation dermis_rhi dermis_rhi_common dermis_rhi_mock dermis_shaders dermis)
+    dermis_foundation dermis_rhi dermis_rhi_validation dermis_rhi_common dermis_rhi_mock dermis_shaders dermis)
 set(dermis_component_core_headers
     foundation/include/dermis include/dermis rhi/include/dermis rhi/mock/include/dermis)
 set(dermis_component_gl_targets dermis_glad dermis_rhi_gl dermis_egl dermis_gl_host)

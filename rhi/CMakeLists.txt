@@ -13,6 +13,7 @@ add_library(dermis_rhi_internal INTERFACE)
 target_include_directories(dermis_rhi_internal INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/internal/include")
 target_link_libraries(dermis_rhi_internal INTERFACE dermis::rhi)
 
+add_subdirectory(validation)
 add_subdirectory(common)
 add_subdirectory(mock)
 add_subdirectory(gl)
