@@ -1,5 +1,6 @@
-// The record-time recorder and create-time checks both real backends share (rhi/common), over a device made
-// of handle pools only: what they record, the first error they keep, and the limit names in their messages.
+// The validation layer's command list (rhi/validation) over the recorder both real backends share
+// (rhi/common), and the create-time checks, over a device made of handle pools only: what they record, the
+// first error they keep, and the limit names in their messages.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,6 +10,7 @@
 #include "dermis/rhi/common/command_recorder.h"
 #include "dermis/rhi/common/description_checks.h"
 #include "dermis/rhi/detail/handle_pool.h"
+#include "dermis/rhi/validation/validating_command_list.h"
 
 namespace dermis::rhi::common {
 namespace {
@@ -75,7 +77,21 @@ class FakeDevice {
   DeviceLimits limits_;
 };
 
-using FakeCommandList = DeviceCommandList<FakeDevice>;
+// The facts come first among the bases: the layer's list reads them as it is constructed.
+struct FakeFacts {
+  explicit FakeFacts(FakeDevice& device) : objectFacts(device) {}
+  DeviceObjectFacts<FakeDevice> objectFacts;
+};
+
+// The layer's list over the backend recorder, as a validated backend device creates it.
+class FakeCommandList : private FakeFacts, public ValidatingCommandList {
+ public:
+  explicit FakeCommandList(FakeDevice& device)
+      : FakeFacts(device),
+        ValidatingCommandList(objectFacts, std::make_unique<DeviceCommandList<FakeDevice>>(device)) {}
+
+  const RecordedList& recorded() const { return static_cast<const CommandRecorder&>(inner()).recorded(); }
+};
 
 uint32_t id(MessageId messageId) {
   return uint32_t(messageId);
@@ -141,9 +157,9 @@ TEST(CommandRecorder, RecordsEachValidCommandAsDataAndListsTheHandlesItUses) {
   ASSERT_EQ(recorded.uniforms.size(), 16u);
   EXPECT_EQ(recorded.uniforms[0], std::byte{7});
   EXPECT_EQ(recorded.passes.size(), 1u);
-  EXPECT_EQ(recorded.textures, (std::vector<TextureHandle>{setup.target, setup.sampled}));
-  EXPECT_EQ(recorded.buffers, (std::vector<BufferHandle>{setup.vertices}));
-  EXPECT_EQ(recorded.pipelines, (std::vector<PipelineHandle>{setup.pipeline}));
+  EXPECT_EQ(list.used().textures, (std::vector<TextureHandle>{setup.target, setup.sampled}));
+  EXPECT_EQ(list.used().buffers, (std::vector<BufferHandle>{setup.vertices}));
+  EXPECT_EQ(list.used().pipelines, (std::vector<PipelineHandle>{setup.pipeline}));
 }
 
 TEST(CommandRecorder, KeepsTheFirstErrorAndRecordsNothingAfterIt) {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "compatibility.h"
+#include "dermis/rhi/validation/validating_device.h"
 #include "gl_device_impl.h"
 #include "gl_util.h"
 #include "loader.h"
@@ -17,16 +18,17 @@ Result<std::unique_ptr<Device>> createDevice(const GlDeviceDesc& desc) {
   DERMIS_TRY(loadCompatibilityGl(*table, desc.getProcAddress, compatibility));
   auto device = std::make_unique<GlDevice>(*table, compatibility, desc.log);
   DERMIS_TRY(device->initialise(desc.debugOutput));
-  return std::unique_ptr<Device>(std::move(device));
+  auto facts = std::make_unique<common::DeviceObjectFacts<GlDevice>>(*device);
+  return validated(std::move(device), std::move(facts), desc.validateUsage);
 }
 
 uint32_t debugErrorCount(const Device& device) {
-  const auto* glDevice = dynamic_cast<const GlDevice*>(&device);
+  const auto* glDevice = dynamic_cast<const GlDevice*>(&unwrapDevice(device));
   return glDevice ? glDevice->debugErrors() : 0;
 }
 
 Result<TextureHandle> importTexture(Device& device, uint32_t glTexture, const TextureDesc& desc) {
-  auto* glDevice = dynamic_cast<GlDevice*>(&device);
+  auto* glDevice = dynamic_cast<GlDevice*>(&unwrapDevice(device));
   if (!glDevice)
     return makeError(ErrorCode::InvalidArgument, MessageId::GlImportWrongDevice,
                      "importTexture: the device is not an OpenGL device");
@@ -34,7 +36,7 @@ Result<TextureHandle> importTexture(Device& device, uint32_t glTexture, const Te
 }
 
 Status resetStateCache(Device& device) {
-  auto* glDevice = dynamic_cast<GlDevice*>(&device);
+  auto* glDevice = dynamic_cast<GlDevice*>(&unwrapDevice(device));
   if (!glDevice)
     return makeError(ErrorCode::InvalidArgument, MessageId::GlImportWrongDevice,
                      "resetStateCache: the device is not an OpenGL device");
@@ -42,7 +44,7 @@ Status resetStateCache(Device& device) {
 }
 
 uint32_t nativeTexture(const Device& device, TextureHandle texture) {
-  const auto* glDevice = dynamic_cast<const GlDevice*>(&device);
+  const auto* glDevice = dynamic_cast<const GlDevice*>(&unwrapDevice(device));
   const GlTexture* object = glDevice ? glDevice->object(texture) : nullptr;
   return object ? object->name : 0;
 }

@@ -385,7 +385,6 @@ Status GlDevice::submit(CommandList& list) {
   if (!glList || &glList->device() != this)
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                      "submit: the command list was created by another device");
-  DERMIS_TRY(glList->seal());
   takeHostErrors("submit");  // the uniform ring's allocation check reads the error flags
   const Status status = Executor(*this, glList->recorded()).run();
   // A reset outranks whatever else went wrong: nothing else is worth reporting on a lost device.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "barriers.h"
+#include "dermis/rhi/validation/validating_device.h"
 #include "formats.h"
 #include "vk_device_impl.h"
 #include "vk_util.h"
@@ -48,6 +49,69 @@ std::optional<uint32_t> universalFamily(VkPhysicalDevice device) {
 std::string versionText(uint32_t version) {
   return std::to_string(VK_API_VERSION_MAJOR(version)) + "." + std::to_string(VK_API_VERSION_MINOR(version)) +
          "." + std::to_string(VK_API_VERSION_PATCH(version));
+}
+
+// The first Vulkan 1.3 device with a graphics and compute queue (discrete GPUs first) whose name contains
+// `nameContains` (any name when null).
+Result<VkPhysicalDevice> pickPhysicalDevice(VkInstance instance, const char* nameContains) {
+  uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  vkEnumeratePhysicalDevices(instance, &count, devices.data());
+  std::stable_sort(devices.begin(), devices.end(), [](VkPhysicalDevice a, VkPhysicalDevice b) {
+    VkPhysicalDeviceProperties pa, pb;
+    vkGetPhysicalDeviceProperties(a, &pa);
+    vkGetPhysicalDeviceProperties(b, &pb);
+    return (pa.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) >
+           (pb.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU);
+  });
+  std::string seen;
+  bool nameMatched = false;  // a device of the asked name exists, but too old or without a universal queue
+  for (VkPhysicalDevice candidate : devices) {
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(candidate, &properties);
+    seen += std::string(seen.empty() ? "" : ", ") + properties.deviceName + " (" +
+            versionText(properties.apiVersion) + ")";
+    if (nameContains && !std::strstr(properties.deviceName, nameContains)) continue;
+    nameMatched = true;
+    if (properties.apiVersion >= VK_API_VERSION_1_3 && universalFamily(candidate)) return candidate;
+  }
+  return makeError(ErrorCode::Unsupported,
+                   nameMatched ? MessageId::DeviceVersionTooLow : MessageId::DeviceNoVulkanDevice,
+                   "no Vulkan 1.3 device with a graphics and compute queue" +
+                       std::string(nameContains ? std::string(" named like '") + nameContains + "'" : "") +
+                       " (found: " + (seen.empty() ? "none" : seen) + ")");
+}
+
+// A device with one queue of `family`, dynamic rendering, synchronization2 and the optional features the
+// physical device has that Dermis uses; `enabled` receives those features.
+Status createLogicalDevice(VkPhysicalDevice physical, uint32_t family, VkDevice& device,
+                           VkPhysicalDeviceFeatures& enabled) {
+  VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have13};
+  vkGetPhysicalDeviceFeatures2(physical, &have);
+  if (!have13.dynamicRendering || !have13.synchronization2)
+    return makeError(ErrorCode::Unsupported, MessageId::DeviceMissingFeature,
+                     "the Vulkan device lacks dynamicRendering or synchronization2");
+
+  VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  want13.dynamicRendering = VK_TRUE;
+  want13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceFeatures2 want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &want13};
+  want.features.textureCompressionBC = have.features.textureCompressionBC;
+  want.features.samplerAnisotropy = have.features.samplerAnisotropy;
+  want.features.shaderStorageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queueInfo.queueFamilyIndex = family;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
+  deviceInfo.queueCreateInfoCount = 1;
+  deviceInfo.pQueueCreateInfos = &queueInfo;
+  DERMIS_TRY(check(vkCreateDevice(physical, &deviceInfo, nullptr, &device), "vkCreateDevice"));
+  enabled = want.features;
+  return okStatus();
 }
 
 }  // namespace
@@ -110,64 +174,9 @@ Status VulkanDevice::createOwn(const VulkanDeviceDesc& desc) {
     DERMIS_TRY(check(debug_.installMessenger(instance_, &log_), "vkCreateDebugUtilsMessengerEXT"));
   if (debugUtils) debug_.load(instance_);
 
-  uint32_t count = 0;
-  vkEnumeratePhysicalDevices(instance_, &count, nullptr);
-  std::vector<VkPhysicalDevice> devices(count);
-  vkEnumeratePhysicalDevices(instance_, &count, devices.data());
-  std::stable_sort(devices.begin(), devices.end(), [](VkPhysicalDevice a, VkPhysicalDevice b) {
-    VkPhysicalDeviceProperties pa, pb;
-    vkGetPhysicalDeviceProperties(a, &pa);
-    vkGetPhysicalDeviceProperties(b, &pb);
-    return (pa.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) >
-           (pb.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU);
-  });
-  std::string seen;
-  bool nameMatched = false;  // a device of the asked name exists, but too old or without a universal queue
-  for (VkPhysicalDevice candidate : devices) {
-    VkPhysicalDeviceProperties properties;
-    vkGetPhysicalDeviceProperties(candidate, &properties);
-    seen += std::string(seen.empty() ? "" : ", ") + properties.deviceName + " (" +
-            versionText(properties.apiVersion) + ")";
-    if (desc.deviceNameContains && !std::strstr(properties.deviceName, desc.deviceNameContains)) continue;
-    nameMatched = true;
-    if (properties.apiVersion < VK_API_VERSION_1_3 || !universalFamily(candidate)) continue;
-    physical_ = candidate;
-    queueFamily_ = *universalFamily(candidate);
-    break;
-  }
-  if (!physical_)
-    return makeError(
-        ErrorCode::Unsupported,
-        nameMatched ? MessageId::DeviceVersionTooLow : MessageId::DeviceNoVulkanDevice,
-        "no Vulkan 1.3 device with a graphics and compute queue" +
-            std::string(desc.deviceNameContains ? std::string(" named like '") + desc.deviceNameContains + "'"
-                                                : "") +
-            " (found: " + (seen.empty() ? "none" : seen) + ")");
-
-  VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have13};
-  vkGetPhysicalDeviceFeatures2(physical_, &have);
-  if (!have13.dynamicRendering || !have13.synchronization2)
-    return makeError(ErrorCode::Unsupported, MessageId::DeviceMissingFeature,
-                     "the Vulkan device lacks dynamicRendering or synchronization2");
-
-  VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  want13.dynamicRendering = VK_TRUE;
-  want13.synchronization2 = VK_TRUE;
-  VkPhysicalDeviceFeatures2 want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &want13};
-  want.features.textureCompressionBC = have.features.textureCompressionBC;
-  want.features.samplerAnisotropy = have.features.samplerAnisotropy;
-  want.features.shaderStorageImageWriteWithoutFormat = have.features.shaderStorageImageWriteWithoutFormat;
-  const float priority = 1.0f;
-  VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  queueInfo.queueFamilyIndex = queueFamily_;
-  queueInfo.queueCount = 1;
-  queueInfo.pQueuePriorities = &priority;
-  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
-  deviceInfo.queueCreateInfoCount = 1;
-  deviceInfo.pQueueCreateInfos = &queueInfo;
-  DERMIS_TRY(check(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_), "vkCreateDevice"));
-  enabled_ = want.features;
+  DERMIS_ASSIGN_OR_RETURN(physical_, pickPhysicalDevice(instance_, desc.deviceNameContains));
+  queueFamily_ = *universalFamily(physical_);
+  DERMIS_TRY(createLogicalDevice(physical_, queueFamily_, device_, enabled_));
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
   return initialiseCommon();
 }
@@ -304,40 +313,45 @@ void VulkanDevice::destroyAll() {
 Result<std::unique_ptr<Device>> createDevice(const VulkanDeviceDesc& desc) {
   auto device = std::make_unique<VulkanDevice>(desc.log);
   DERMIS_TRY(device->createOwn(desc));
-  return std::unique_ptr<Device>(std::move(device));
+  auto facts = std::make_unique<common::DeviceObjectFacts<VulkanDevice>>(*device);
+  return validated(std::move(device), std::move(facts), desc.validateUsage);
 }
 
 Result<std::unique_ptr<Device>> adoptDevice(const VulkanHostDevice& host) {
   auto device = std::make_unique<VulkanDevice>(host.log);
   DERMIS_TRY(device->adopt(host));
-  return std::unique_ptr<Device>(std::move(device));
+  auto facts = std::make_unique<common::DeviceObjectFacts<VulkanDevice>>(*device);
+  return validated(std::move(device), std::move(facts), host.validateUsage);
 }
 
 uint32_t validationMessageCount(const Device& device) {
-  auto* vk = dynamic_cast<const VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<const VulkanDevice*>(&unwrapDevice(device));
   return vk ? vk->validationMessages() : 0;
 }
 
 VkImage nativeImage(const Device& device, TextureHandle texture) {
-  auto* vk = dynamic_cast<const VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<const VulkanDevice*>(&unwrapDevice(device));
   const VulkanTexture* object = vk ? vk->object(texture) : nullptr;
   return object ? object->image : VK_NULL_HANDLE;
 }
 
 Result<uint64_t> recordInto(Device& device, CommandList& list, VkCommandBuffer commandBuffer) {
-  auto* vk = dynamic_cast<VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<VulkanDevice*>(&unwrapDevice(device));
   if (!vk)
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                      "recordInto: the device is not a Vulkan device");
-  return vk->recordInto(list, commandBuffer);
+  auto* validating = dynamic_cast<ValidatingDevice*>(&device);
+  if (!validating) return vk->recordInto(list, commandBuffer);
+  DERMIS_ASSIGN_OR_RETURN(CommandList * inner, validating->sealForBackend(list, "recordInto"));
+  return vk->recordInto(*inner, commandBuffer);
 }
 
 void releaseRecorded(Device& device, uint64_t serial) {
-  if (auto* vk = dynamic_cast<VulkanDevice*>(&device)) vk->releaseRecorded(serial);
+  if (auto* vk = dynamic_cast<VulkanDevice*>(&unwrapDevice(device))) vk->releaseRecorded(serial);
 }
 
 Result<TextureHandle> importImage(Device& device, const HostImage& image) {
-  auto* vk = dynamic_cast<VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<VulkanDevice*>(&unwrapDevice(device));
   if (!vk)
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdHostImageInvalid,
                      "importImage: the device is not a Vulkan device");
@@ -345,7 +359,7 @@ Result<TextureHandle> importImage(Device& device, const HostImage& image) {
 }
 
 Result<VkImageLayout> currentLayout(const Device& device, TextureHandle texture) {
-  auto* vk = dynamic_cast<const VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<const VulkanDevice*>(&unwrapDevice(device));
   const VulkanTexture* object = vk ? vk->object(texture) : nullptr;
   if (!object)
     return makeError(ErrorCode::InvalidHandle, MessageId::HandleStale,
@@ -355,7 +369,7 @@ Result<VkImageLayout> currentLayout(const Device& device, TextureHandle texture)
 }
 
 Status setCurrentLayout(Device& device, TextureHandle texture, VkImageLayout layout) {
-  auto* vk = dynamic_cast<VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<VulkanDevice*>(&unwrapDevice(device));
   VulkanTexture* object = vk ? vk->object(texture) : nullptr;
   if (!object)
     return makeError(ErrorCode::InvalidHandle, MessageId::HandleStale,
@@ -367,7 +381,7 @@ Status setCurrentLayout(Device& device, TextureHandle texture, VkImageLayout lay
 
 Status releaseToLayout(Device& device, TextureHandle texture, VkCommandBuffer commandBuffer,
                        VkImageLayout layout) {
-  auto* vk = dynamic_cast<VulkanDevice*>(&device);
+  auto* vk = dynamic_cast<VulkanDevice*>(&unwrapDevice(device));
   VulkanTexture* object = vk ? vk->object(texture) : nullptr;
   if (!object)
     return makeError(ErrorCode::InvalidHandle, MessageId::HandleStale,

@@ -438,7 +438,6 @@ Result<const RecordedList*> VulkanDevice::prepareList(CommandList& list, const c
   if (!vkList || &vkList->device() != this)
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument,
                      std::string(call) + ": the command list was created by another device");
-  DERMIS_TRY(vkList->seal());
   return &vkList->recorded();
 }
 

@@ -92,6 +92,83 @@ static Result<LayoutPair> createLayouts(VkDevice device, const VkAllocationCallb
   return layouts;
 }
 
+// A graphics pipeline's fixed-function state, kept in one place because the create info points into it:
+// filled where it lives, never moved.
+struct GraphicsState {
+  std::vector<VkVertexInputBindingDescription> vertexBindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo assembly{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  std::vector<VkPipelineColorBlendAttachmentState> blends;
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  std::array<VkDynamicState, 2> dynamicStates = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  std::vector<VkFormat> colorFormats;
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+};
+
+// Vertex buffers and the attributes the vertex shader reads (the others are left out, as GL ignores them).
+static void setVertexInput(GraphicsState& state, const GraphicsPipelineDesc& desc,
+                           const VulkanShader& vertex) {
+  for (size_t slot = 0; slot < desc.vertexBuffers.size(); ++slot)
+    state.vertexBindings.push_back(
+        {uint32_t(slot), desc.vertexBuffers[slot].stride,
+         desc.vertexBuffers[slot].perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
+  for (const VertexAttribute& a : desc.vertexAttributes)
+    if (std::find(vertex.inputLocations.begin(), vertex.inputLocations.end(), a.location) !=
+        vertex.inputLocations.end())
+      state.attributes.push_back({a.location, a.bufferSlot, vkVertexFormat(a.format), a.offset});
+  state.vertexInput.vertexBindingDescriptionCount = uint32_t(state.vertexBindings.size());
+  state.vertexInput.pVertexBindingDescriptions = state.vertexBindings.data();
+  state.vertexInput.vertexAttributeDescriptionCount = uint32_t(state.attributes.size());
+  state.vertexInput.pVertexAttributeDescriptions = state.attributes.data();
+}
+
+// Topology, one dynamic viewport and scissor, rasterization, single sampling and the depth test.
+static void setRasterState(GraphicsState& state, const GraphicsPipelineDesc& desc) {
+  state.assembly.topology = desc.topology == Topology::Lines    ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
+                            : desc.topology == Topology::Points ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                                                                : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  state.viewport.viewportCount = 1;
+  state.viewport.scissorCount = 1;
+  // The plugin negates clip y on top-left-origin devices (DeviceInfo::originTopLeft), so a triangle keeps the
+  // winding GL gives it and FrontFace maps straight through.
+  VkPipelineRasterizationStateCreateInfo& raster = state.raster;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.raster.cull == CullMode::None   ? VK_CULL_MODE_NONE
+                    : desc.raster.cull == CullMode::Back ? VK_CULL_MODE_BACK_BIT
+                                                         : VK_CULL_MODE_FRONT_BIT;
+  raster.frontFace = desc.raster.frontFace == FrontFace::CounterClockwise ? VK_FRONT_FACE_COUNTER_CLOCKWISE
+                                                                          : VK_FRONT_FACE_CLOCKWISE;
+  raster.depthBiasEnable = desc.raster.depthBiasConstant != 0.0f || desc.raster.depthBiasSlope != 0.0f;
+  raster.depthBiasConstantFactor = desc.raster.depthBiasConstant;
+  raster.depthBiasSlopeFactor = desc.raster.depthBiasSlope;
+  raster.lineWidth = 1.0f;
+  state.multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  // As in GL: a depth write without a test is an ALWAYS test.
+  state.depth.depthTestEnable = desc.depth.test || desc.depth.write;
+  state.depth.depthWriteEnable = desc.depth.write;
+  state.depth.depthCompareOp = desc.depth.test ? vkCompareOp(desc.depth.compare) : VK_COMPARE_OP_ALWAYS;
+}
+
+// Blending, the dynamic state and the attachment formats dynamic rendering draws to.
+static void setOutputState(GraphicsState& state, const GraphicsPipelineDesc& desc) {
+  state.blends.assign(desc.colorFormats.size(), blendState(desc.blend));
+  state.blend.attachmentCount = uint32_t(state.blends.size());
+  state.blend.pAttachments = state.blends.data();
+  state.dynamic.dynamicStateCount = uint32_t(state.dynamicStates.size());
+  state.dynamic.pDynamicStates = state.dynamicStates.data();
+  for (Format format : desc.colorFormats) state.colorFormats.push_back(vkFormat(format));
+  state.rendering.colorAttachmentCount = uint32_t(state.colorFormats.size());
+  state.rendering.pColorAttachmentFormats = state.colorFormats.data();
+  state.rendering.depthAttachmentFormat = vkFormat(desc.depthFormat);
+}
+
 Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipelineDesc& desc) {
   DERMIS_TRY(checkLost());
   const std::string label = describe("pipeline", desc.debugName);
@@ -108,83 +185,22 @@ Result<PipelineHandle> VulkanDevice::createGraphicsPipeline(const GraphicsPipeli
   if (fragment)
     stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
                       VK_SHADER_STAGE_FRAGMENT_BIT, fragment->module, "main", nullptr});
+  GraphicsState state;
+  setVertexInput(state, desc, *vertex);
+  setRasterState(state, desc);
+  setOutputState(state, desc);
 
-  std::vector<VkVertexInputBindingDescription> vertexBindings;
-  for (size_t slot = 0; slot < desc.vertexBuffers.size(); ++slot)
-    vertexBindings.push_back(
-        {uint32_t(slot), desc.vertexBuffers[slot].stride,
-         desc.vertexBuffers[slot].perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
-  std::vector<VkVertexInputAttributeDescription> attributes;
-  for (const VertexAttribute& a : desc.vertexAttributes)
-    if (std::find(vertex->inputLocations.begin(), vertex->inputLocations.end(), a.location) !=
-        vertex->inputLocations.end())
-      attributes.push_back({a.location, a.bufferSlot, vkVertexFormat(a.format), a.offset});
-  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = uint32_t(vertexBindings.size());
-  vertexInput.pVertexBindingDescriptions = vertexBindings.data();
-  vertexInput.vertexAttributeDescriptionCount = uint32_t(attributes.size());
-  vertexInput.pVertexAttributeDescriptions = attributes.data();
-
-  VkPipelineInputAssemblyStateCreateInfo assembly{
-      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = desc.topology == Topology::Lines    ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
-                      : desc.topology == Topology::Points ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
-                                                          : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-
-  // The plugin negates clip y on top-left-origin devices (DeviceInfo::originTopLeft), so a triangle keeps the
-  // winding GL gives it and FrontFace maps straight through.
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = desc.raster.cull == CullMode::None   ? VK_CULL_MODE_NONE
-                    : desc.raster.cull == CullMode::Back ? VK_CULL_MODE_BACK_BIT
-                                                         : VK_CULL_MODE_FRONT_BIT;
-  raster.frontFace = desc.raster.frontFace == FrontFace::CounterClockwise ? VK_FRONT_FACE_COUNTER_CLOCKWISE
-                                                                          : VK_FRONT_FACE_CLOCKWISE;
-  raster.depthBiasEnable = desc.raster.depthBiasConstant != 0.0f || desc.raster.depthBiasSlope != 0.0f;
-  raster.depthBiasConstantFactor = desc.raster.depthBiasConstant;
-  raster.depthBiasSlopeFactor = desc.raster.depthBiasSlope;
-  raster.lineWidth = 1.0f;
-
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  // As in GL: a depth write without a test is an ALWAYS test.
-  depth.depthTestEnable = desc.depth.test || desc.depth.write;
-  depth.depthWriteEnable = desc.depth.write;
-  depth.depthCompareOp = desc.depth.test ? vkCompareOp(desc.depth.compare) : VK_COMPARE_OP_ALWAYS;
-
-  std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size(), blendState(desc.blend));
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = uint32_t(blends.size());
-  blend.pAttachments = blends.data();
-
-  const std::array<VkDynamicState, 2> dynamicStates = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = uint32_t(dynamicStates.size());
-  dynamic.pDynamicStates = dynamicStates.data();
-
-  std::vector<VkFormat> colorFormats;
-  for (Format format : desc.colorFormats) colorFormats.push_back(vkFormat(format));
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = uint32_t(colorFormats.size());
-  rendering.pColorAttachmentFormats = colorFormats.data();
-  rendering.depthAttachmentFormat = vkFormat(desc.depthFormat);
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &state.rendering};
   info.stageCount = uint32_t(stages.size());
   info.pStages = stages.data();
-  info.pVertexInputState = &vertexInput;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.pDynamicState = &dynamic;
+  info.pVertexInputState = &state.vertexInput;
+  info.pInputAssemblyState = &state.assembly;
+  info.pViewportState = &state.viewport;
+  info.pRasterizationState = &state.raster;
+  info.pMultisampleState = &state.multisample;
+  info.pDepthStencilState = &state.depth;
+  info.pColorBlendState = &state.blend;
+  info.pDynamicState = &state.dynamic;
   info.layout = layouts.pipeline;
 
   VulkanPipeline pipeline;

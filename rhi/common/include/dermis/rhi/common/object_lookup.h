@@ -6,12 +6,12 @@
 
 #include "dermis/rhi/descriptions.h"
 #include "dermis/rhi/result.h"
+#include "dermis/rhi/validation/device_facts.h"
 #include "dermis/rhi/validation/error_codes.h"
 
 namespace dermis::rhi::common {
 
-// "texture 'albedo'", or "texture (unnamed)".
-std::string describe(std::string_view kind, const std::string& debugName);
+using rhi::describe;
 
 // The live object behind a handle (DeviceT::object returns null for null or stale handles), or
 // HandleNull/HandleStale naming the call and the kind of object.

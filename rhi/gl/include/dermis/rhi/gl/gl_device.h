@@ -46,6 +46,10 @@ struct GlDeviceDesc {
   // log as DeviceDebugMessage; the host's own callback, if any, is still called and is restored on
   // destruction.
   bool debugOutput = true;
+  // Wraps the device in the RHI's validation layer (rhi/validation), which refuses misuse with the message
+  // ids and codes every backend shares. Off: the bare backend device, for a release host that vouches for
+  // its calls and wants no checking per command; misuse is then undefined, as with GL itself.
+  bool validateUsage = true;
 };
 
 // Wraps the GL context current on the calling thread (the host's or ours). Fails with DeviceVersionTooLow

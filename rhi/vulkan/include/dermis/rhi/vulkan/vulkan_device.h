@@ -26,6 +26,10 @@ struct VulkanDeviceDesc {
   // Picks the first physical device whose name contains this text (empty: the first with a graphics and
   // compute queue, discrete GPUs first).
   const char* deviceNameContains = nullptr;
+  // Wraps the device in the RHI's validation layer (rhi/validation), which refuses misuse with the message
+  // ids and codes every backend shares. Off: the bare backend device, for a release host that vouches for
+  // its calls and wants no checking per command; misuse is then undefined, as with Vulkan itself.
+  bool validateUsage = true;
 };
 
 // Creates an instance, picks a physical device, creates a device and a queue. Fails with
@@ -50,6 +54,7 @@ struct VulkanHostDevice {
   // (BC5 normal maps) only when they are on.
   VkPhysicalDeviceFeatures enabledFeatures{};
   LogCallback log;
+  bool validateUsage = true;  // as VulkanDeviceDesc::validateUsage
 };
 
 Result<std::unique_ptr<Device>> adoptDevice(const VulkanHostDevice& host);
