@@ -12,7 +12,8 @@ dermis_add_test(dermis_gl_tests LABEL gl
     resources_test.cpp
     sampler_test.cpp
     shader_test.cpp
-  LIBRARIES dermis::rhi_gl dermis::egl dermis::glad)
+    validation_layer_test.cpp
+  LIBRARIES dermis::rhi_gl dermis::rhi_validation dermis::egl dermis::glad)
 # shader_test.cpp checks the log translation for other drivers' formats through the backend's private header.
 target_include_directories(dermis_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/rhi/gl/src")
 target_link_libraries(dermis_gl_tests PRIVATE dermis_rhi_internal)
