@@ -76,5 +76,34 @@ TEST(GlValidationLayer, WithoutValidationTheBareBackendDeviceCopies) {
   device->destroy(dst.value());
 }
 
+// The layer asks the backend for what an object is, so a texture the host imported is checked by the
+// description it was imported with.
+TEST(GlValidationLayer, ImportedTexturesAreValidatedByTheirImportedDescription) {
+  auto context = egl::HeadlessContext::create({});
+  ASSERT_TRUE(context.ok()) << context.error().describe();
+  std::unique_ptr<Device> host = glDevice(false);  // owns the GL texture the other device imports
+  std::unique_ptr<Device> device = glDevice(true);
+  ASSERT_TRUE(host && device);
+  const TextureDesc desc{
+      4, 4, 1, Format::RGBA8, TextureUsage::Sampled | TextureUsage::CopySrc, "host.texture"};
+  auto hostTexture = host->createTexture(desc);
+  ASSERT_TRUE(hostTexture.ok()) << hostTexture.error().describe();
+  TextureDesc imported = desc;
+  imported.usage = TextureUsage::CopySrc;  // declared without Sampled usage
+  auto texture = gl::importTexture(*device, gl::nativeTexture(*host, hostTexture.value()), imported);
+  ASSERT_TRUE(texture.ok()) << texture.error().describe();
+  auto sampler = device->createSampler({});
+  ASSERT_TRUE(sampler.ok()) << sampler.error().describe();
+
+  auto list = device->createCommandList();
+  ASSERT_TRUE(list.ok()) << list.error().describe();
+  list.value()->bindTexture(0, texture.value(), sampler.value());
+  EXPECT_TRUE(
+      failsWith(list.value()->status(), MessageId::CmdWrongUsage, {"'host.texture'", "lacks Sampled"}));
+  device->destroy(texture.value());
+  device->destroy(sampler.value());
+  host->destroy(hostTexture.value());
+}
+
 }  // namespace
 }  // namespace dermis::rhi
