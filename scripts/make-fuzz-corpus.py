@@ -182,10 +182,17 @@ def glb(doc, blob):
     return struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks
 
 
+def deeply_nested(doc, depth=16000):
+    """The triangle with `depth` nested arrays as its asset's extras (issue 18: overflowed tinygltf's stack)."""
+    text = json.dumps(doc, indent=1)
+    return text.replace('"asset": {', '"asset": {"extras": ' + "[" * depth + "]" * depth + ",", 1).encode()
+
+
 def gltfs():
     embedded, _ = triangle(lambda blob: data_uri("application/octet-stream", blob))
     binary_doc, blob = triangle(None)
     return {
+        "regression_deep_nesting.gltf": deeply_nested(embedded),
         "triangle.gltf": json.dumps(embedded, indent=1).encode(),
         "triangle.glb": glb(binary_doc, blob),
         "skinned_quad.gltf": json.dumps(skinned_quad(), indent=1).encode(),

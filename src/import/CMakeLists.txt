@@ -8,6 +8,7 @@ add_library(dermis_import STATIC
   gltf_document.cpp
   gltf_import.cpp
   hierarchy.cpp
+  json_depth.cpp
   material_description.cpp
   material_import.cpp
   mesh_import.cpp

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "json_depth.h"
 
 namespace dermis::import::detail {
 namespace {
@@ -89,6 +90,7 @@ Result<MaterialDescription> parseObject(const Json& object,
 }
 
 Result<Json> parseJson(std::string_view text, const std::string& where) {
+  DERMIS_TRY(checkJsonDepth(std::as_bytes(std::span(text)), where));
   try {
     return Json::parse(text.begin(), text.end());
   } catch (const Json::exception& e) {

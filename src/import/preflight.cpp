@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "json_depth.h"
 #include "uri.h"
 
 namespace dermis::import::detail {
@@ -158,6 +159,7 @@ Status checkBuffersAndViews(const Json& root, const PreflightInput& input) {
 }  // namespace
 
 Status preflight(const PreflightInput& input) {
+  DERMIS_TRY(checkJsonDepth(input.json, "the glTF JSON"));
   Json root;
   try {
     const auto* begin = reinterpret_cast<const char*>(input.json.data());

@@ -21,9 +21,9 @@ struct PreflightInput {
   std::optional<std::filesystem::path> baseDir;  // where external files resolve; none: read no files
 };
 
-// Checks: well-formed JSON with an object root and asset.version 2.x; no extensionsRequired; every buffer's
-// byteLength matches its data (GLB chunk, strict base64 data: URI or an existing external file); every
-// bufferView lies inside its buffer.
+// Checks: JSON nesting within kMaxJsonDepth (json_depth.h), well-formed JSON with an object root and
+// asset.version 2.x; no extensionsRequired; every buffer's byteLength matches its data (GLB chunk, strict
+// base64 data: URI or an existing external file); every bufferView lies inside its buffer.
 Status preflight(const PreflightInput& input);
 
 }  // namespace dermis::import::detail

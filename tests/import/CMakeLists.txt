@@ -7,6 +7,7 @@ if(DERMIS_WITH_IMPORT)
   # glTF import: the shared assets, malformed inputs (built in memory from SimpleSkin), materials and textures.
   dermis_add_test(dermis_import_tests LABEL unit
     SOURCES gltf_assets_test.cpp gltf_malformed_test.cpp gltf_material_test.cpp gltf_fuzz_test.cpp
+      gltf_hostile_test.cpp
     LIBRARIES dermis::import nlohmann_json::nlohmann_json
     ONE_PROCESS)
 endif()

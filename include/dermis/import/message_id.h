@@ -18,6 +18,7 @@ namespace dermis::import {
   X(GltfAccessor, 3102, "gltf.accessor")       \
   X(GltfUnsupported, 3106, "gltf.unsupported") \
   X(GltfWarning, 3107, "gltf.warning")         \
+  X(GltfJsonDepth, 3108, "gltf.json_depth")    \
   /* material sidecars and extras: 3204 */     \
   X(MaterialDescription, 3204, "material.description")
 
