@@ -23,6 +23,10 @@
 namespace dermis::image {
 namespace {
 
+// Larger files are refused before they are read: the largest image within kMaxImageExtent, four float
+// channels uncompressed, stays below it.
+constexpr uint64_t kMaxImageFileBytes = uint64_t(5) << 30;
+
 Error readError(ErrorCode code, MessageId id, std::string_view name, const std::string& problem) {
   return makeError(code, id, "image '" + std::string(name) + "': " + problem);
 }
@@ -137,6 +141,25 @@ Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view nam
   return openAndDecode("memory", &proxy, name, choice.value());
 }
 
+// What a path that is not a regular file is, for messages; reading one could block (a FIFO) or never end
+// (/dev/zero).
+const char* fileKind(std::filesystem::file_type type) {
+  switch (type) {
+    case std::filesystem::file_type::directory:
+      return "a directory";
+    case std::filesystem::file_type::fifo:
+      return "a FIFO (named pipe)";
+    case std::filesystem::file_type::character:
+      return "a character device";
+    case std::filesystem::file_type::block:
+      return "a block device";
+    case std::filesystem::file_type::socket:
+      return "a socket";
+    default:
+      return "something else";
+  }
+}
+
 }  // namespace
 
 Result<Image> readImage(const std::filesystem::path& path) {
@@ -146,11 +169,16 @@ Result<Image> readImage(const std::filesystem::path& path) {
   if (!std::filesystem::exists(status))
     return readError(ErrorCode::Io, MessageId::ImageRead, name, "file not found");
   if (!std::filesystem::is_regular_file(status))
-    return readError(ErrorCode::Io, MessageId::ImageRead, name, "not a regular file");
+    return readError(ErrorCode::Io, MessageId::ImageRead, name,
+                     std::string(fileKind(status.type())) + ", not a regular file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec)
     return readError(ErrorCode::Io, MessageId::ImageRead, name, "cannot read the size: " + ec.message());
   if (size == 0) return readError(ErrorCode::InvalidData, MessageId::ImageRead, name, "the file is empty");
+  if (size > kMaxImageFileBytes)
+    return readError(ErrorCode::InvalidData, MessageId::ImageSize, name,
+                     "the file has " + std::to_string(size) + " bytes, more than the limit of " +
+                         std::to_string(kMaxImageFileBytes));
 
   std::ifstream file(path, std::ios::binary);
   if (!file)

@@ -4,6 +4,7 @@
 add_library(dermis_import STATIC
   accessors.cpp
   animation_import.cpp
+  file_read.cpp
   glb.cpp
   gltf_document.cpp
   gltf_import.cpp

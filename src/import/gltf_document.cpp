@@ -5,8 +5,10 @@
 #include <limits>
 #include <sstream>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
+#include "file_read.h"
 #include "glb.h"
 #include "preflight.h"
 
@@ -41,6 +43,22 @@ std::string keepPath(const std::string& path, void*) {
 bool noFileRead(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
   if (err) *err += "'" + path + "' not read: in-memory imports read no files\n";
   return false;
+}
+// Existence only, so that a path that is not a regular file reaches boundedFileRead and gets its message.
+bool anyFileExists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+// tinygltf's own reads (external buffers and images) get the checks of the importer's other reads.
+bool boundedFileRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  Result<std::vector<std::byte>> bytes = readRegularFile(path, kMaxGltfFileBytes, "file");
+  if (!bytes.ok()) {
+    if (err) *err += bytes.error().message + "\n";
+    return false;
+  }
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
+  out->assign(data, data + bytes->size());
+  return true;
 }
 bool noFileWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
   return false;
@@ -96,7 +114,10 @@ Result<Document> loadDocument(const DocumentSource& source, Warnings& warnings) 
   tinygltf::TinyGLTF loader;
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   loader.SetImageLoader(source.keepImageBytes ? &keepEncodedImage : &dropImage, nullptr);
-  if (!source.baseDir) loader.SetFsCallbacks({&noFileExists, &keepPath, &noFileRead, &noFileWrite, nullptr});
+  if (source.baseDir)
+    loader.SetFsCallbacks({&anyFileExists, &keepPath, &boundedFileRead, &noFileWrite, nullptr});
+  else
+    loader.SetFsCallbacks({&noFileExists, &keepPath, &noFileRead, &noFileWrite, nullptr});
 
   Document document;
   document.baseDir = source.baseDir;

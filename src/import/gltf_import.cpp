@@ -1,8 +1,6 @@
 // The public entry points: read the bytes, then run the import steps in order (each validates its own input)
 // and assemble the character only once every step has succeeded.
 #include <exception>
-#include <fstream>
-#include <limits>
 #include <new>
 #include <optional>
 #include <string>
@@ -11,6 +9,7 @@
 
 #include "animation_import.h"
 #include "dermis/import/gltf.h"
+#include "file_read.h"
 #include "gltf_document.h"
 #include "hierarchy.h"
 #include "material_import.h"
@@ -140,25 +139,19 @@ std::optional<std::filesystem::path> explicitSidecar(const ImportOptions& option
 
 Result<ImportedCharacter> importGltf(const std::filesystem::path& path, const ImportOptions& options) {
   const std::string name = path.string();
-  std::error_code ec;
-  const uint64_t size = std::filesystem::file_size(path, ec);
-  if (ec)
-    return importError(MessageId::GltfParse, name + ": cannot read the file: " + ec.message(), ErrorCode::Io);
-  if (size > std::numeric_limits<uint32_t>::max())
-    return importError(MessageId::GltfParse, name + ": the file is larger than 4 GiB");
-  std::ifstream file(path, std::ios::binary);
-  std::vector<std::byte> bytes(size);
-  if (!file || !file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
-    return importError(MessageId::GltfParse, name + ": cannot read the file", ErrorCode::Io);
+  Result<std::vector<std::byte>> bytes = readRegularFile(path, kMaxGltfFileBytes, "the glTF file");
+  if (!bytes.ok()) return bytes.error();
 
   const std::filesystem::path baseDir =
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::optional<std::filesystem::path> sidecar = explicitSidecar(options);
   if (!sidecar) {
     const std::filesystem::path candidate = baseDir / (path.stem().string() + ".dermis.json");
-    if (std::filesystem::is_regular_file(candidate, ec)) sidecar = candidate;
+    // Anything there by that name is meant as the description; reading it refuses what is not a file.
+    std::error_code ec;
+    if (std::filesystem::exists(candidate, ec)) sidecar = candidate;
   }
-  return run(bytes, name, baseDir, sidecar, options);
+  return run(*bytes, name, baseDir, sidecar, options);
 }
 
 Result<ImportedCharacter> importGltfFromMemory(std::span<const std::byte> data, std::string_view nameHint,

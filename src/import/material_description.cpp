@@ -1,12 +1,11 @@
 #include "material_description.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "file_read.h"
 #include "json_depth.h"
 
 namespace dermis::import::detail {
@@ -120,14 +119,12 @@ Result<std::optional<MaterialDescription>> parseMaterialExtras(
 }
 
 Result<MaterialDescription> readMaterialSidecar(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file)
-    return importError(MessageId::MaterialDescription,
-                       "material description '" + path.string() + "' cannot be opened", ErrorCode::Io);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parseMaterialDescription(text.str(), path.parent_path(),
-                                  "material description '" + path.string() + "'");
+  const Result<std::vector<std::byte>> bytes =
+      readRegularFile(path, kMaxSidecarBytes, "material description");
+  // A description that cannot be read is a MaterialDescription fault, as one that does not parse.
+  if (!bytes.ok()) return importError(MessageId::MaterialDescription, bytes.error().message, ErrorCode::Io);
+  const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+  return parseMaterialDescription(text, path.parent_path(), "material description '" + path.string() + "'");
 }
 
 }  // namespace dermis::import::detail

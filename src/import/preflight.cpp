@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "file_read.h"
 #include "json_depth.h"
 #include "uri.h"
 
@@ -108,6 +109,10 @@ Status checkBufferData(const Json& buffer, size_t index, uint64_t byteLength, co
                       "', but in-memory imports read no files");
   const std::filesystem::path path = *input.baseDir / percentDecode(uri);
   std::error_code ec;
+  if (const std::string kind = nonRegularFileKind(path); !kind.empty())
+    return importError(MessageId::GltfFile,
+                       where + " file '" + path.string() + "' is " + kind + ", not a regular file",
+                       ErrorCode::Io);
   if (!std::filesystem::is_regular_file(path, ec))
     return importError(MessageId::GltfParse, where + " file '" + uri + "' not found (" + path.string() + ")",
                        ErrorCode::Io);

@@ -1,7 +1,6 @@
 #include "texture_load.h"
 
 #include <string>
-#include <system_error>
 #include <utility>
 
 #include "errors.h"
@@ -45,10 +44,7 @@ Result<image::Image> shape(image::Image image, TextureRole role, std::string_vie
 }  // namespace
 
 Result<image::Image> loadTextureFile(const std::filesystem::path& path, TextureRole role) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return importError(dermis::image::MessageId::ImageRead, "image file '" + path.string() + "' not found",
-                       ErrorCode::Io);
+  // readImage refuses what is missing or not a regular file, saying which.
   DERMIS_ASSIGN_OR_RETURN(image::Image image, image::readImage(path));
   return shape(std::move(image), role, path.string());
 }

@@ -1,7 +1,9 @@
 // Hostile inputs from issue 18, each generated here: they must be refused with their own message id, quickly,
 // without a crash, a hang or a large allocation.
 #include <pthread.h>
+#include <sys/stat.h>
 
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -12,8 +14,12 @@
 namespace dermis::import {
 namespace {
 
+using test::assetPath;
 using test::failsWith;
+using test::GltfEdit;
 using test::toBytes;
+
+constexpr const char* kSimpleSkin = "gltf-simpleskin/SimpleSkin.gltf";
 
 // A document that passes every other preflight check, with `depth` nested arrays as its asset's extras.
 std::string nestedExtras(size_t depth) {
@@ -68,6 +74,89 @@ TEST(GltfHostile, ImportAtTheDepthLimitAndBeyondIsSafeOnASmallStackThread) {
   });
   EXPECT_TRUE(failsWith(atLimit, MessageId::GltfNoMesh, {"limit.gltf"}));
   EXPECT_TRUE(failsWith(beyond, MessageId::GltfJsonDepth, {"deep.gltf"}));
+}
+
+// A scratch directory holding a FIFO, a directory and a link to /dev/zero, each named `stem` + `extension`.
+struct SpecialFiles {
+  std::filesystem::path dir;
+  std::vector<std::pair<std::filesystem::path, const char*>> files;  // path, what the message calls it
+
+  SpecialFiles(const std::string& name, const std::string& extension) : dir(test::scratchDir(name)) {
+    const std::filesystem::path fifo = dir / ("fifo" + extension);
+    EXPECT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const std::filesystem::path directory = dir / ("directory" + extension);
+    std::filesystem::create_directory(directory);
+    const std::filesystem::path zero = dir / ("zero" + extension);
+    std::filesystem::create_symlink("/dev/zero", zero);
+    files = {{fifo, "a FIFO"}, {directory, "a directory"}, {zero, "a character device"}};
+  }
+};
+
+// Runs `import` and checks that it returned within a second (a FIFO blocks, /dev/zero never ends).
+template <class Import>
+Result<ImportedCharacter> quickly(Import import) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<ImportedCharacter> result = import();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+  return result;
+}
+
+TEST(GltfHostile, TheAssetFileMustBeARegularFile) {
+  const SpecialFiles special("hostile_asset", ".gltf");
+  for (const auto& [path, kind] : special.files) {
+    SCOPED_TRACE(path.string());
+    EXPECT_TRUE(failsWith(quickly([&] { return importGltf(path); }), MessageId::GltfFile,
+                          {path.filename().c_str(), kind, "not a regular file"}));
+  }
+}
+
+TEST(GltfHostile, TheMaterialSidecarMustBeARegularFile) {
+  DERMIS_REQUIRE_ASSET(kSimpleSkin);
+  const SpecialFiles special("hostile_sidecar", ".json");
+  for (const auto& [path, kind] : special.files) {
+    SCOPED_TRACE(path.string());
+    ImportOptions options;
+    options.materialSidecar = path;
+    EXPECT_TRUE(failsWith(quickly([&] { return importGltf(assetPath(kSimpleSkin), options); }),
+                          MessageId::MaterialDescription,
+                          {"material description", path.filename().c_str(), kind}));
+  }
+}
+
+TEST(GltfHostile, AnOversizedSidecarIsRefusedBeforeItIsRead) {
+  DERMIS_REQUIRE_ASSET(kSimpleSkin);
+  const std::filesystem::path path = test::scratchDir("hostile_big_sidecar") / "big.dermis.json";
+  test::writeFile(path, "{}");
+  std::filesystem::resize_file(path, (uint64_t(1) << 20) + 1);
+  ImportOptions options;
+  options.materialSidecar = path;
+  EXPECT_TRUE(failsWith(importGltf(assetPath(kSimpleSkin), options), MessageId::MaterialDescription,
+                        {"big.dermis.json", "1048577 bytes", "limit of 1048576"}));
+}
+
+TEST(GltfHostile, AnExternalImageOrBufferMustBeARegularFile) {
+  DERMIS_REQUIRE_ASSET(kSimpleSkin);
+  const SpecialFiles special("hostile_external", ".png");
+  for (const auto& [path, kind] : special.files) {
+    SCOPED_TRACE(path.string());
+    GltfEdit image = GltfEdit::load(assetPath(kSimpleSkin));
+    image.json["materials"] = nlohmann::json::array({{{"normalTexture", {{"index", 0}}}}});
+    image.json["meshes"][0]["primitives"][0]["material"] = 0;
+    image.json["textures"] = nlohmann::json::array({{{"source", 0}}});
+    image.json["images"] = nlohmann::json::array({{{"uri", path.filename().string()}}});
+    const std::filesystem::path imageAsset = special.dir / "image.gltf";
+    test::writeFile(imageAsset, image.text());
+    EXPECT_TRUE(failsWith(quickly([&] { return importGltf(imageAsset); }),
+                          dermis::image::MessageId::ImageRead,
+                          {path.filename().c_str(), kind, "not a regular file"}));
+
+    nlohmann::json buffer = nlohmann::json::parse(image.text());
+    buffer["buffers"][0]["uri"] = path.filename().string();
+    const std::filesystem::path bufferAsset = special.dir / "buffer.gltf";
+    test::writeFile(bufferAsset, buffer.dump());
+    EXPECT_TRUE(failsWith(quickly([&] { return importGltf(bufferAsset); }), MessageId::GltfFile,
+                          {"buffer 0", path.filename().c_str(), kind}));
+  }
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ namespace dermis::import {
   X(GltfUnsupported, 3106, "gltf.unsupported") \
   X(GltfWarning, 3107, "gltf.warning")         \
   X(GltfJsonDepth, 3108, "gltf.json_depth")    \
+  X(GltfFile, 3109, "gltf.file")               \
   /* material sidecars and extras: 3204 */     \
   X(MaterialDescription, 3204, "material.description")
 
