@@ -29,7 +29,7 @@ Status run(const render::Options& options) {
   if (!scene.jointMatrices.empty()) DERMIS_TRY(renderer->setJointMatrices(id, scene.jointMatrices));
 
   // PNG gets the tone-mapped sRGB output; EXR keeps linear HDR radiance.
-  const bool png = std::filesystem::path(options.out).extension() != ".exr";
+  const bool png = !render::writesLinear(options);
   RenderSettings settings;
   settings.toneMap = png;
   settings.blurKernel = options.kernel;

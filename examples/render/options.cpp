@@ -3,14 +3,42 @@
 #include "cli.h"
 #include "dermis/subdiv.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 namespace dermis::render {
 using cli::optionError;
 using cli::parseExtent;
 using cli::parseUnsigned;
+
+namespace {
+
+// Checked before anything renders, so that a name the frame cannot be written to fails at once.
+Status checkOutputPath(const std::string& out) {
+  const std::string extension = outputExtension(out);
+  if (extension != ".png" && extension != ".exr" && extension != ".jpg" && extension != ".jpeg" &&
+      extension != ".tga")
+    return optionError("--out '" + out + "' has the unsupported extension '" +
+                       std::filesystem::path(out).extension().string() + "' (use .png, .exr, .jpg or .tga)");
+  const std::filesystem::path path(out);
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec))
+    return optionError("--out '" + out + "': the directory '" + directory.string() + "' does not exist");
+  if (::access(directory.c_str(), W_OK) != 0)
+    return optionError("--out '" + out + "': the directory '" + directory.string() + "' is not writable");
+  if (std::filesystem::is_directory(path, ec)) return optionError("--out '" + out + "' is a directory");
+  return okStatus();
+}
+
+}  // namespace
 
 const char* usage() {
   return "usage: dermis-render [--out FILE] [--size WxH] [--scene FILE.glb] [--time SECONDS] [--level L]\n"
@@ -20,8 +48,9 @@ const char* usage() {
          "                     [--mm-per-unit X] [--compare-reference [--reference-spacing MM]]\n"
          "  Renders a scene headless and writes the final image.\n"
          "  --backend API      gl (OpenGL 4.5 through EGL, the default) or vulkan (Vulkan 1.3)\n"
-         "  --out FILE         .png (tone-mapped, sRGB) or .exr (linear half float); default "
-         "dermis-default.png\n"
+         "  --out FILE         .png, .jpg or .tga (tone-mapped, sRGB) or .exr (linear half float), any "
+         "case;\n"
+         "                     checked before rendering; default dermis-default.png\n"
          "  --size WxH         image size in pixels, 1..16384 each; default 1024x1024\n"
          "  --scene FILE       a .gltf/.glb character; default: the embedded head (no file needed)\n"
          "  --time SECONDS     animation time for skinned scenes; default 0\n"
@@ -136,7 +165,19 @@ Result<Options> parseOptions(const std::vector<std::string>& args) {
       return optionError("unknown option '" + arg + "'");
     }
   }
+  DERMIS_TRY(checkOutputPath(options.out));
   return options;
+}
+
+std::string outputExtension(const std::string& out) {
+  std::string extension = std::filesystem::path(out).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return extension;
+}
+
+bool writesLinear(const Options& options) {
+  return outputExtension(options.out) == ".exr";
 }
 
 }  // namespace dermis::render

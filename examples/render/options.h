@@ -36,7 +36,13 @@ struct Options {
   bool help = false;
 };
 
+// Also checks --out before anything renders: a supported extension (any case) in a writable directory.
 Result<Options> parseOptions(const std::vector<std::string>& args);
 const char* usage();
+
+// The lower-case extension of an --out name, ".png" for "x.PNG".
+std::string outputExtension(const std::string& out);
+// EXR keeps linear HDR radiance; every other format gets the tone-mapped sRGB output.
+bool writesLinear(const Options& options);
 
 }  // namespace dermis::render

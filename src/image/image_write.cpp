@@ -1,11 +1,16 @@
 // writeImage through OpenImageIO.
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "dermis/image.h"
@@ -81,22 +86,44 @@ OIIO::ImageSpec specFor(const Image& image, Container container, uint32_t channe
   return spec;
 }
 
-Status writeWithOiio(const std::string& name, const OIIO::ImageSpec& spec, const StoredPixels& pixels) {
+// Encodes into memory: OIIO's writers do not all report a failed flush or close of a file, and libjpeg's
+// default error handler calls exit() when its destination fails, which in memory it cannot.
+Result<std::vector<unsigned char>> encodeWithOiio(const std::string& name, const OIIO::ImageSpec& spec,
+                                                  const StoredPixels& pixels) {
   auto output = OIIO::ImageOutput::create(name);
   if (!output)
     return writeError(ErrorCode::UnsupportedFormat, name, "no OpenImageIO writer (" + takeOiioError() + ")");
-  if (!output->open(name, spec))
-    return writeError(ErrorCode::Io, name, "cannot create the file (" + takeOiioError(*output) + ")");
-  const bool written = output->write_image(pixels.type, pixels.data());
-  const bool closed = output->close();
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  if (!output->supports("ioproxy") || !output->set_ioproxy(&memory))
+    return writeError(ErrorCode::UnsupportedFormat, name,
+                      "OpenImageIO's writer cannot write to memory (" + takeOiioError(*output) + ")");
+  const bool opened = output->open(name, spec);
+  const bool written = opened && output->write_image(pixels.type, pixels.data());
+  const bool closed = opened && output->close();
   const std::string problem = takeOiioError(*output);
-  if (!written || !closed || !problem.empty()) {
-    // A half-written file would read back as truncated; better none at all.
-    std::error_code ignored;
+  if (!written || !closed || !problem.empty())
+    return writeError(ErrorCode::Io, name, "encoding failed (" + problem + ")");
+  return encoded;
+}
+
+// Every step's result is checked, the flush and close included: a full disk often fails only there.
+Status writeFile(const std::string& name, const std::vector<unsigned char>& bytes) {
+  std::FILE* file = std::fopen(name.c_str(), "wb");
+  if (!file)
+    return writeError(ErrorCode::Io, name, std::string("cannot create the file: ") + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  const bool flushed = written && std::fflush(file) == 0;
+  const int flushErrno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (written && flushed && closed) return okStatus();
+  const std::string reason = std::strerror(flushed ? errno : flushErrno);
+  // A half-written file would read back as truncated; better none at all. Only a regular file is removed:
+  // the name may be a link to, or be, a device.
+  std::error_code ignored;
+  if (std::filesystem::symlink_status(name, ignored).type() == std::filesystem::file_type::regular)
     std::filesystem::remove(name, ignored);
-    return writeError(ErrorCode::Io, name, "writing failed (" + problem + ")");
-  }
-  return okStatus();
+  return writeError(ErrorCode::Io, name, "writing the file failed: " + reason);
 }
 
 }  // namespace
@@ -116,8 +143,10 @@ Status writeImage(const std::filesystem::path& path, const Image& image) {
 
   try {
     const uint32_t channels = storedChannels(*container, image.channels);
-    return writeWithOiio(name, specFor(image, *container, channels),
-                         storedPixels(image, *container, channels));
+    DERMIS_ASSIGN_OR_RETURN(const std::vector<unsigned char> encoded,
+                            encodeWithOiio(name, specFor(image, *container, channels),
+                                           storedPixels(image, *container, channels)));
+    return writeFile(name, encoded);
   } catch (const std::exception& e) {
     takeOiioError();
     return writeError(ErrorCode::Backend, name, std::string("writing failed with an exception: ") + e.what());

@@ -9,6 +9,7 @@ dermis_add_test(dermis_image_tests LABEL unit
     convert_test.cpp
     image_errors_test.cpp
     image_format_test.cpp
+    image_hostile_test.cpp
     image_io_test.cpp
     normal_map_test.cpp
     shared_assets_test.cpp
