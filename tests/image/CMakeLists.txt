@@ -15,3 +15,10 @@ dermis_add_test(dermis_image_tests LABEL unit
     shared_assets_test.cpp
   LIBRARIES dermis::image ZLIB::ZLIB
   ONE_PROCESS)
+
+# dermis-render's --out: names refused before rendering, write failures as errors, case-insensitive extensions.
+if(TARGET dermis-render)
+  add_test(NAME render.out_path
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/render_out_path_test.sh" $<TARGET_FILE:dermis-render>)
+  set_tests_properties(render.out_path PROPERTIES LABELS gl TIMEOUT 300)
+endif()
