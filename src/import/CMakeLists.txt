@@ -4,10 +4,12 @@
 add_library(dermis_import STATIC
   accessors.cpp
   animation_import.cpp
+  file_read.cpp
   glb.cpp
   gltf_document.cpp
   gltf_import.cpp
   hierarchy.cpp
+  json_depth.cpp
   material_description.cpp
   material_import.cpp
   mesh_import.cpp

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "file_read.h"
+#include "json_depth.h"
 #include "uri.h"
 
 namespace dermis::import::detail {
@@ -107,6 +109,10 @@ Status checkBufferData(const Json& buffer, size_t index, uint64_t byteLength, co
                       "', but in-memory imports read no files");
   const std::filesystem::path path = *input.baseDir / percentDecode(uri);
   std::error_code ec;
+  if (const std::string kind = nonRegularFileKind(path); !kind.empty())
+    return importError(MessageId::GltfFile,
+                       where + " file '" + path.string() + "' is " + kind + ", not a regular file",
+                       ErrorCode::Io);
   if (!std::filesystem::is_regular_file(path, ec))
     return importError(MessageId::GltfParse, where + " file '" + uri + "' not found (" + path.string() + ")",
                        ErrorCode::Io);
@@ -158,6 +164,7 @@ Status checkBuffersAndViews(const Json& root, const PreflightInput& input) {
 }  // namespace
 
 Status preflight(const PreflightInput& input) {
+  DERMIS_TRY(checkJsonDepth(input.json, "the glTF JSON"));
   Json root;
   try {
     const auto* begin = reinterpret_cast<const char*>(input.json.data());
