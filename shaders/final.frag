@@ -12,7 +12,7 @@
 
 #ifdef DERMIS_DIRECT_LIGHT
 #include "include/dermis/skin_irradiance.glsl"
-// Must match dermis::gpu::FinalDirectUniforms (src/core/gpu_types.h) under std140.
+// Must match dermis::gpu::FinalDirectUniforms (src/gpu/gpu_types.h) under std140.
 layout(std140, binding = 5) uniform FinalDirectParams {
   mat4 shadowViewProjection;  // world to the key light's clip space (depth [0, 1])
   vec4 shadow;                // as TextureLightParams.shadow

@@ -4,12 +4,12 @@
 
 #include <glm/gtc/packing.hpp>
 
-#include "core/gpu_material.h"
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
 #include "dermis/readback.h"
 #include "dermis/reference/error_metrics.h"
 #include "dermis/rhi/owned.h"
+#include "gpu/gpu_material.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
 #include "passes/final_pass.h"
 
 namespace dermis::compare {

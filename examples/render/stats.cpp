@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "core/character_geometry.h"
 #include "dermis/skeleton.h"
 #include "dermis/subdiv.h"
+#include "passes/character_geometry.h"
 
 namespace dermis::render {
 namespace {

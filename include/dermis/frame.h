@@ -22,7 +22,7 @@ struct Camera {
 
 // The blur kernels of the subsurface approximation. All share the texture-space lighting, dilation and final
 // pass, and all take their per-channel size from RenderSettings::profile and the character's stretch map
-// (millimetres per texel), times the blur-size map's artist scale (src/core/blur_kernel.h derives them).
+// (millimetres per texel), times the blur-size map's artist scale (src/model/blur_kernel.h derives them).
 enum class BlurKernel : uint8_t {
   // The talk's (Ruby demo) Poisson disc: blurTaps taps in one pass, disc radius per channel matched to the
   // profile's mean scattering radius, the disc stretched per texel into the ellipse that is round on the

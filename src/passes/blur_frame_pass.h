@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "core/frame_graph.h"
+#include "graph/frame_graph.h"
 
 namespace dermis {
 

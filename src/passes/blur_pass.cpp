@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "core/poisson_disc.h"
+#include "model/poisson_disc.h"
 #include "passes/blur_frame_pass.h"
 #include "passes/compute_pass.h"
 

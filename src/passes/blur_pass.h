@@ -14,8 +14,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/gpu_types.h"
-#include "core/shader_cache.h"
+#include "gpu/gpu_types.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/shader_cache.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

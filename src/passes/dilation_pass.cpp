@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <bit>
 
-#include "core/frame_graph.h"
-#include "core/gpu_types.h"
+#include "gpu/gpu_types.h"
+#include "graph/frame_graph.h"
 #include "passes/compute_pass.h"
 
 namespace dermis {

@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/shader_cache.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/frame_graph.h"
-#include "core/gpu_types.h"
-#include "core/key_light.h"
+#include "gpu/gpu_types.h"
+#include "graph/frame_graph.h"
+#include "model/key_light.h"
 
 namespace dermis {
 

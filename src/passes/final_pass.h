@@ -18,10 +18,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/gpu_material.h"
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
 #include "dermis/lights.h"
+#include "gpu/gpu_material.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
 #include "passes/texture_light_pass.h"
 
 namespace dermis {

@@ -1,6 +1,6 @@
 #include "passes/gaussian_blur_pass.h"
 
-#include "core/gpu_types.h"
+#include "gpu/gpu_types.h"
 #include "passes/blur_frame_pass.h"
 #include "passes/compute_pass.h"
 

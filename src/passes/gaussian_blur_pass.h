@@ -1,5 +1,5 @@
 // The separable Gaussian blur kernels (BlurKernel::SeparableSumOfGaussians and SeparableGaussian) in
-// compute. A SeparableKernel (core/blur_kernel.h) is a chain of steps; step k blurs step k-1's result along
+// compute. A SeparableKernel (model/blur_kernel.h) is a chain of steps; step k blurs step k-1's result along
 // u, then v, by its sigma (in mm, per texel turned into texels by the stretch map and scaled by the blur size
 // in the light's alpha), and adds weight_k x its result to the output, which starts as the identity weight x
 // the light. The kernel is shaders/include/dermis/gaussian_blur.glsl (tap, weight, drop and sub-texel rules).
@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/blur_kernel.h"
-#include "core/shader_cache.h"
+#include "gpu/shader_cache.h"
+#include "model/blur_kernel.h"
 
 namespace dermis {
 

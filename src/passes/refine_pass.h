@@ -2,7 +2,7 @@
 // control cage, giving limit positions, limit normals and tangents of the render vertices.
 #pragma once
 
-#include "core/shader_cache.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

@@ -1,7 +1,7 @@
 #include "passes/shadow_pass.h"
 
-#include "core/frame_graph.h"
-#include "core/gpu_types.h"
+#include "gpu/gpu_types.h"
+#include "graph/frame_graph.h"
 
 namespace dermis {
 

@@ -1,4 +1,4 @@
-// The key light's shadow map: the mesh rendered depth-only from the light (core/shadow_fit.h gives the view
+// The key light's shadow map: the mesh rendered depth-only from the light (model/shadow_fit.h gives the view
 // and projection) into a square D32F texture, which TextureLightPass samples with a compare sampler.
 //
 // No face culling: the occluders of skin are often single-sided or open (a quad, an ear's rim, the neck's
@@ -14,8 +14,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

@@ -2,7 +2,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/frame_graph.h"
+#include "graph/frame_graph.h"
 #include "passes/compute_pass.h"
 
 namespace dermis {

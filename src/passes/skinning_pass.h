@@ -3,7 +3,7 @@
 // or on the render vertices directly when there is no refinement.
 #pragma once
 
-#include "core/shader_cache.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/frame_graph.h"
+#include "graph/frame_graph.h"
 #include "passes/dilation_pass.h"
 
 namespace dermis {

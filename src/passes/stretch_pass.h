@@ -14,9 +14,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
 #include "dermis/mesh.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
 
 namespace dermis {
 

@@ -28,11 +28,11 @@
 
 #include <glm/glm.hpp>
 
-#include "core/gpu_mesh.h"
-#include "core/gpu_types.h"
-#include "core/shader_cache.h"
-#include "core/shadow_fit.h"
 #include "dermis/lights.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/gpu_types.h"
+#include "gpu/shader_cache.h"
+#include "model/shadow_fit.h"
 
 namespace dermis {
 

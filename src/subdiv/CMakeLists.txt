@@ -13,5 +13,5 @@ target_sources(dermis PRIVATE
   stencils.cpp
   topology_factory.cpp
   topology_validation.cpp
-  ../core/tangents.cpp)
+  ../model/tangents.cpp)
 target_link_libraries(dermis PRIVATE dermis_opensubdiv)

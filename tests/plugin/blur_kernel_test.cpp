@@ -1,4 +1,4 @@
-// The blur kernels' sizes derived from diffusion profiles (core/blur_kernel.h) and the CPU side of the
+// The blur kernels' sizes derived from diffusion profiles (model/blur_kernel.h) and the CPU side of the
 // stretch map (StretchPass::triangleStretch, finestMmPerTexel): no GPU.
 #include <cmath>
 #include <numbers>
@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/blur_kernel.h"
-#include "core/poisson_disc.h"
+#include "model/blur_kernel.h"
+#include "model/poisson_disc.h"
 #include "passes/stretch_pass.h"
 
 namespace dermis {

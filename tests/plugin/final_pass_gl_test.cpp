@@ -12,12 +12,12 @@
 #include <glm/gtc/packing.hpp>
 
 #include "checked_gl_device.h"
-#include "core/gpu_material.h"
 #include "dermis/image.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
 #include "dermis/tangents.h"
 #include "final_reference.h"
+#include "gpu/gpu_material.h"
 #include "passes/final_pass.h"
 #include "poison.h"
 

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/gpu_material.h"
-#include "core/gpu_types.h"
 #include "dermis/rhi/mock/mock_device.h"
+#include "gpu/gpu_material.h"
+#include "gpu/gpu_types.h"
 #include "passes/final_pass.h"
 
 namespace dermis {

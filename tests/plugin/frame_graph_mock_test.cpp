@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/blur_kernel.h"
-#include "core/profile_cache.h"
-#include "core/resource_fitter.h"
 #include "dermis/rhi/mock/mock_device.h"
+#include "graph/resource_fitter.h"
+#include "model/blur_kernel.h"
+#include "model/profile_cache.h"
 
 namespace dermis {
 namespace {

@@ -22,8 +22,6 @@
 #include <glm/gtc/packing.hpp>
 
 #include "checked_gl_device.h"
-#include "core/gpu_material.h"
-#include "core/shadow_fit.h"
 #include "dermis/default_scene.h"
 #include "dermis/image.h"
 #include "dermis/import/gltf.h"
@@ -32,6 +30,8 @@
 #include "dermis/readback.h"
 #include "dermis/subdiv.h"
 #include "dermis/tangents.h"
+#include "gpu/gpu_material.h"
+#include "model/shadow_fit.h"
 #include "passes/blur_pass.h"
 #include "passes/dilation_pass.h"
 #include "passes/final_pass.h"

@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "checked_gl_device.h"
-#include "core/gpu_material.h"
 #include "dermis/default_scene.h"
 #include "dermis/import/material_convert.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
 #include "final_reference.h"
+#include "gpu/gpu_material.h"
 #include "passes/final_pass.h"
 
 namespace dermis {

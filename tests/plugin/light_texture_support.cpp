@@ -6,8 +6,8 @@
 
 #include <glm/gtc/packing.hpp>
 
-#include "core/gpu_mesh.h"
 #include "dermis/default_scene.h"
+#include "gpu/gpu_mesh.h"
 #include "passes/dilation_pass.h"
 #include "passes/texture_light_pass.h"
 #include "poison.h"

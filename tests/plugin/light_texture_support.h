@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/shader_cache.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
+#include "gpu/shader_cache.h"
 #include "passes/blur_pass.h"
 
 namespace dermis::test {

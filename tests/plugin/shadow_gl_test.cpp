@@ -1,6 +1,6 @@
 // The key light's shadow on OpenGL (llvmpipe): the shadow map (ShadowPass) against ray-cast depths, and the
 // texture-space lighting pass's shadow test against analytic shadows of known occluders, texel by texel. Also
-// the fit of the shadow projection (core/shadow_fit.h), on the CPU.
+// the fit of the shadow projection (model/shadow_fit.h), on the CPU.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,12 +12,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "checked_gl_device.h"
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
-#include "core/shadow_fit.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
+#include "model/shadow_fit.h"
 #include "passes/shadow_pass.h"
 #include "passes/texture_light_pass.h"
 #include "poison.h"

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include "checked_gl_device.h"
-#include "core/character_geometry.h"
-#include "core/gpu_types.h"
 #include "dermis/animation.h"
 #include "dermis/import/gltf.h"
 #include "dermis/integrations/egl_context.h"
+#include "gpu/gpu_types.h"
+#include "passes/character_geometry.h"
 #include "test_assets.h"
 #include "vertex_readback.h"
 

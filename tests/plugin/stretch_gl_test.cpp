@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "light_texture_support.h"
 #include "passes/dilation_pass.h"
 #include "passes/stretch_pass.h"

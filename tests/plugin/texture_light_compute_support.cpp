@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/shadow_fit.h"
 #include "dermis/default_scene.h"
 #include "dermis/subdiv.h"
+#include "model/shadow_fit.h"
 #include "poison.h"
 #include "texture_light_reference.h"
 

@@ -13,8 +13,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/shader_cache.h"
 #include "dermis/readback.h"
+#include "gpu/shader_cache.h"
 #include "passes/shadow_pass.h"
 #include "passes/texel_surface_map.h"
 #include "passes/texture_light_compute_pass.h"

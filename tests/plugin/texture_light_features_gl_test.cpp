@@ -12,12 +12,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "checked_gl_device.h"
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
-#include "core/shadow_fit.h"
 #include "dermis/default_scene.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/readback.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
+#include "model/shadow_fit.h"
 #include "passes/shadow_pass.h"
 #include "passes/texture_light_pass.h"
 #include "poison.h"

@@ -12,10 +12,10 @@
 #include <time.h>
 
 #include "checked_gl_device.h"
-#include "core/shader_cache.h"
-#include "core/shadow_fit.h"
 #include "dermis/default_scene.h"
 #include "dermis/subdiv.h"
+#include "gpu/shader_cache.h"
+#include "model/shadow_fit.h"
 #include "passes/shadow_pass.h"
 #include "passes/texel_surface_map.h"
 #include "passes/texture_light_compute_pass.h"

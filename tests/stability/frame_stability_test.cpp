@@ -9,9 +9,9 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/gpu_mesh.h"
-#include "core/shader_cache.h"
 #include "dermis/default_scene.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/shader_cache.h"
 #include "passes/texture_light_pass.h"
 #include "stability_checks.h"
 #include "stability_fixture.h"

@@ -10,10 +10,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/character_geometry.h"
-#include "core/gpu_types.h"
 #include "dermis/default_scene.h"
 #include "dermis/skeleton.h"
+#include "gpu/gpu_types.h"
+#include "passes/character_geometry.h"
 #include "stability_fixture.h"
 #include "vertex_readback.h"
 

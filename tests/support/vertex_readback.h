@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/gpu_mesh.h"
-#include "core/gpu_types.h"
 #include "dermis/rhi/owned.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/gpu_types.h"
 
 namespace dermis::test {
 

@@ -1,5 +1,5 @@
 // The grow-able Poisson-disc blur of texture-space lighting (ATI's Ruby demo, GDC 2004), shared by blur.comp and
-// blur.frag and includable by hosts. DermisBlurParams must match dermis::gpu::BlurUniforms (src/core/gpu_types.h)
+// blur.frag and includable by hosts. DermisBlurParams must match dermis::gpu::BlurUniforms (src/gpu/gpu_types.h)
 // under std140; the CPU reference in tests/plugin/blur_reference.cpp mirrors every step here.
 #ifndef DERMIS_BLUR_GLSL
 #define DERMIS_BLUR_GLSL

@@ -1,5 +1,5 @@
 // Uniforms and bindings of the final camera pass. Must match dermis::gpu::FinalUniforms
-// (src/core/gpu_types.h) under std140.
+// (src/gpu/gpu_types.h) under std140.
 #ifndef DERMIS_FINAL_PARAMS_GLSL
 #define DERMIS_FINAL_PARAMS_GLSL
 

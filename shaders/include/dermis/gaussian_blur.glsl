@@ -1,5 +1,5 @@
 // One 1D pass of the separable Gaussian kernels (d'Eon & Luebke, GPU Gems 3 ch. 14), shared by the variants of
-// gaussian_blur.comp. DermisGaussianParams must match dermis::gpu::GaussianBlurUniforms (src/core/gpu_types.h)
+// gaussian_blur.comp. DermisGaussianParams must match dermis::gpu::GaussianBlurUniforms (src/gpu/gpu_types.h)
 // under std140; the CPU reference in tests/plugin/gaussian_blur_reference.cpp mirrors every step here.
 #ifndef DERMIS_GAUSSIAN_BLUR_GLSL
 #define DERMIS_GAUSSIAN_BLUR_GLSL

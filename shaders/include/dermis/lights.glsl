@@ -1,5 +1,5 @@
 // Light description and diffuse irradiance, shared by every pass and includable by hosts.
-// Must match dermis::GpuLight (src/core/gpu_types.h) under std140 rules.
+// Must match dermis::GpuLight (src/gpu/gpu_types.h) under std140 rules.
 #ifndef DERMIS_LIGHTS_GLSL
 #define DERMIS_LIGHTS_GLSL
 

@@ -1,4 +1,4 @@
-// Uniforms of the texture-space lighting pass. Must match dermis::gpu::TextureLightUniforms (src/core/gpu_types.h)
+// Uniforms of the texture-space lighting pass. Must match dermis::gpu::TextureLightUniforms (src/gpu/gpu_types.h)
 // under std140. The block is the same in every feature variant; a variant only reads the members it compiles in.
 #ifndef DERMIS_TEXTURE_LIGHT_PARAMS_GLSL
 #define DERMIS_TEXTURE_LIGHT_PARAMS_GLSL

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/poisson_disc.h"
+#include "model/poisson_disc.h"
 
 namespace dermis::test {
 namespace {

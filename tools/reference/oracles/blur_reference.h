@@ -1,6 +1,6 @@
 // CPU references (double precision) of the dilation and blur passes. The blur mirrors
-// shaders/include/dermis/blur.glsl step by step: the same Poisson-disc tables (core/poisson_disc.h), rotation
-// hash, bilinear rule (texel centres at +0.5, clamp-to-edge) and drop rule.
+// shaders/include/dermis/blur.glsl step by step: the same Poisson-disc tables (model/poisson_disc.h),
+// rotation hash, bilinear rule (texel centres at +0.5, clamp-to-edge) and drop rule.
 #pragma once
 
 #include <cstdint>

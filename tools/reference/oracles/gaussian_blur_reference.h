@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/blur_kernel.h"
 #include "dermis/readback.h"
+#include "model/blur_kernel.h"
 
 namespace dermis::test {
 

@@ -1,9 +1,9 @@
-// Building the frame plan: the frame's facts decided once (core/frame_facts.h), then per character a loop
-// over the one list of pass declarations (core/frame_passes.cpp) collecting which passes run, their variants,
-// shader variants and resources. frame.cpp executes the plan; frame_plan_format.cpp prints it.
+// Building the frame plan: the frame's facts decided once (graph/frame_facts.h), then per character a loop
+// over the one list of pass declarations (renderer/frame_passes.cpp) collecting which passes run, their
+// variants, shader variants and resources. frame.cpp executes the plan; frame_plan_format.cpp prints it.
 #include <set>
 
-#include "core/renderer_impl.h"
+#include "renderer/renderer_impl.h"
 
 namespace dermis {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/gpu_material.h"
+#include "gpu/gpu_material.h"
 
 #include <algorithm>
 #include <array>

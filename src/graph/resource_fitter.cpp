@@ -1,4 +1,4 @@
-#include "core/resource_fitter.h"
+#include "graph/resource_fitter.h"
 
 #include <algorithm>
 #include <utility>

@@ -1,9 +1,9 @@
-#include "core/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 
 #include <cstddef>
 #include <span>
 
-#include "core/gpu_types.h"
+#include "gpu/gpu_types.h"
 
 namespace dermis {
 

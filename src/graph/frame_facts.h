@@ -10,13 +10,13 @@
 
 #include <glm/glm.hpp>
 
-#include "core/blur_kernel.h"
-#include "core/character.h"
-#include "core/light_texture_inputs.h"
-#include "core/profile_cache.h"
-#include "core/shadow_fit.h"
 #include "dermis/frame.h"
 #include "dermis/lights.h"
+#include "model/blur_kernel.h"
+#include "model/light_texture_inputs.h"
+#include "model/profile_cache.h"
+#include "model/shadow_fit.h"
+#include "passes/character.h"
 #include "passes/final_pass.h"
 #include "passes/texture_light_pass.h"
 

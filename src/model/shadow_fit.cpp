@@ -1,4 +1,4 @@
-#include "core/shadow_fit.h"
+#include "model/shadow_fit.h"
 
 #include <algorithm>
 #include <cmath>

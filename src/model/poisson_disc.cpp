@@ -1,4 +1,4 @@
-#include "core/poisson_disc.h"
+#include "model/poisson_disc.h"
 
 #include <algorithm>
 #include <array>

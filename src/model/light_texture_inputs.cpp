@@ -1,6 +1,6 @@
-#include "core/light_texture_inputs.h"
+#include "model/light_texture_inputs.h"
 
-#include "core/profile_cache.h"
+#include "model/profile_cache.h"
 
 namespace dermis {
 

@@ -8,9 +8,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/blur_kernel.h"
 #include "dermis/diffusion_profile.h"
 #include "dermis/frame.h"
+#include "model/blur_kernel.h"
 
 namespace dermis {
 

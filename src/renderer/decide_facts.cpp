@@ -1,14 +1,14 @@
 // Deciding the frame's facts once: the arguments checked, the key light, the kernel and what the profile
 // gives it; per character the light-texture size (from screen coverage, with hysteresis), the bounds, the
 // blur's band and kernel, and whether last frame's lighting can be reused.
-#include "core/frame_facts.h"
+#include "graph/frame_facts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/key_light.h"
 #include "dermis/skeleton.h"
+#include "model/key_light.h"
 
 namespace dermis {
 namespace {

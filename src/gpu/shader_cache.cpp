@@ -1,4 +1,4 @@
-#include "core/shader_cache.h"
+#include "gpu/shader_cache.h"
 
 #include "dermis/shaders/embedded.h"
 

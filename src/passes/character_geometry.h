@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/gpu_mesh.h"
 #include "dermis/subdiv.h"
+#include "gpu/gpu_mesh.h"
 #include "passes/refine_pass.h"
 #include "passes/skinning_pass.h"
 

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/renderer_impl.h"
 #include "passes/texture_light_pass.h"
+#include "renderer/renderer_impl.h"
 
 namespace dermis {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/blur_kernel.h"
+#include "model/blur_kernel.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/poisson_disc.h"
+#include "model/poisson_disc.h"
 
 namespace dermis {
 namespace {

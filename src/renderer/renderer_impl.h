@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "core/character.h"
-#include "core/frame_graph.h"
-#include "core/profile_cache.h"
-#include "core/resource_fitter.h"
-#include "core/shader_cache.h"
 #include "dermis/frame_plan.h"
 #include "dermis/renderer.h"
+#include "gpu/shader_cache.h"
+#include "graph/frame_graph.h"
+#include "graph/resource_fitter.h"
+#include "model/profile_cache.h"
+#include "passes/character.h"
 #include "passes/dilation_pass.h"
 #include "passes/refine_pass.h"
 #include "passes/skinning_pass.h"
@@ -61,7 +61,7 @@ struct Renderer::Impl {
   SkinningPass skinning;
   RefinePass refine;
   DilationPass dilation;
-  FramePassList passes;  // the frame graph's list (core/frame_passes.cpp)
+  FramePassList passes;  // the frame graph's list (renderer/frame_passes.cpp)
   std::map<uint32_t, Character> characters;
   uint32_t nextId = 1;
   // Resources every character shares (the key light's shadow map: each renders its shadow into it and reads

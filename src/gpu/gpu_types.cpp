@@ -1,4 +1,4 @@
-#include "core/gpu_types.h"
+#include "gpu/gpu_types.h"
 
 namespace dermis::gpu {
 

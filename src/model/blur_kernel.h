@@ -44,7 +44,7 @@ inline constexpr uint32_t kMaxBlurBandTexels = 128;
 // RenderSettings' blur fields: kernel in range, tap counts, a valid profile. KernelSettings or
 // ProfileInvalid.
 Status checkBlurSettings(const RenderSettings& settings);
-// The same without the profile, for callers that validate each distinct profile once (core/profile_cache.h).
+// The same without the profile, for callers that validate each distinct profile once (model/profile_cache.h).
 Status checkBlurKernelSettings(const RenderSettings& settings);
 
 // The profile as a sum of Gaussians: its own terms for SixGaussianSkin (any count), an eight-Gaussian

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/renderer_impl.h"
 #include "passes/shadow_pass.h"
 #include "passes/stretch_pass.h"
+#include "renderer/renderer_impl.h"
 
 namespace dermis {
 

@@ -1,7 +1,7 @@
 // The frame graph, in the shape of Filament's FrameGraph: each pass of a character's frame declares itself
 // (setup: whether it runs or why not, its variant and shader variants, the resources it keeps with format,
 // usage and size, and its typed config); planFrame collects the declarations of the one list
-// (core/frame_passes.cpp), one fitter allocates what they keep (core/resource_fitter.h), and recordFrame
+// (renderer/frame_passes.cpp), one fitter allocates what they keep (graph/resource_fitter.h), and recordFrame
 // hands each planned pass its config and the resolved resources (execute).
 //
 // A slot of the plan (PlannedPass) may have alternative implementations, e.g. the blur kernels: the list
@@ -18,10 +18,10 @@
 #include <string_view>
 #include <vector>
 
-#include "core/frame_facts.h"
-#include "core/resource_fitter.h"
-#include "core/shader_cache.h"
 #include "dermis/frame_plan.h"
+#include "gpu/shader_cache.h"
+#include "graph/frame_facts.h"
+#include "graph/resource_fitter.h"
 
 namespace dermis {
 
@@ -120,7 +120,7 @@ struct FramePassDeps {
 };
 using FramePassList = std::vector<std::unique_ptr<FramePass>>;
 
-// The one list of the frame's passes, in recording order (core/frame_passes.cpp).
+// The one list of the frame's passes, in recording order (renderer/frame_passes.cpp).
 Result<FramePassList> makeFramePasses(const FramePassDeps& deps);
 
 // The character's light texture as the texture-light pass declares it (also what recordTextureLighting and

@@ -1,4 +1,4 @@
-#include "core/profile_cache.h"
+#include "model/profile_cache.h"
 
 #include <algorithm>
 #include <utility>

@@ -8,10 +8,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/character_geometry.h"
-#include "core/gpu_material.h"
-#include "core/light_texture_inputs.h"
-#include "core/resource_fitter.h"
+#include "gpu/gpu_material.h"
+#include "graph/resource_fitter.h"
+#include "model/light_texture_inputs.h"
+#include "passes/character_geometry.h"
 
 namespace dermis {
 

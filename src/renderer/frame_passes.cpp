@@ -1,7 +1,7 @@
 // The one list of the frame's passes, in recording order. A pass declares itself in its own file (a
 // FramePass: setup and execute) and is added here by one entry; alternatives for one slot (the blur kernels)
 // are listed together, and the plan takes the first that does not decline the frame.
-#include "core/frame_graph.h"
+#include "graph/frame_graph.h"
 
 namespace dermis {
 

@@ -1,8 +1,8 @@
-#include "core/character_geometry.h"
+#include "passes/character_geometry.h"
 
 #include <cmath>
 
-#include "core/gpu_types.h"
+#include "gpu/gpu_types.h"
 
 namespace dermis {
 namespace {
