@@ -21,6 +21,8 @@ add_library(dermis STATIC
   gpu/gpu_mesh.cpp
   gpu/gpu_types.cpp
   gpu/shader_cache.cpp
+  gpu/texture_light_features.cpp
+  graph/frame_graph.cpp
   graph/resource_fitter.cpp
   passes/blur_pass.cpp
   passes/character_geometry.cpp

@@ -12,15 +12,15 @@
 
 #include "dermis/frame.h"
 #include "dermis/lights.h"
+#include "gpu/final_output.h"
+#include "gpu/texture_light_features.h"
 #include "model/blur_kernel.h"
 #include "model/light_texture_inputs.h"
-#include "model/profile_cache.h"
 #include "model/shadow_fit.h"
-#include "passes/character.h"
-#include "passes/final_pass.h"
-#include "passes/texture_light_pass.h"
 
 namespace dermis {
+
+struct Character;  // passes/character.h
 
 struct FrameFacts {
   const Camera& camera;
@@ -29,7 +29,7 @@ struct FrameFacts {
   const FrameTarget& target;
   uint32_t maxTextureSize = 0;      // the device's
   const Light* keyLight = nullptr;  // shadows on and a light casts shadows: the first such (key_light.h)
-  FinalPass::Output output = FinalPass::Output::LinearHdr;
+  FinalOutput output = FinalOutput::LinearHdr;
   bool blurs = false;    // subsurface on: a valid profile scatters in every channel
   bool direct = false;   // subsurface off and the final pass lights each pixel itself
   bool scatter = false;  // forward scatter on
@@ -59,21 +59,13 @@ struct CharacterFacts {
   bool keepsDilated = false, keepsBlurred = false;
   uint32_t dilationBandTexels = 0;  // 0 without dilation
   BlurFacts blur;                   // when it blurs
-  TextureLightPass::Features lighting;
+  TextureLightFeatures lighting;
   LightTextureInputs inputs;  // what the light texture holds once this frame is recorded
 };
 
 // What a character's passes hand each other within one frame.
 struct CharacterProducts {
-  TextureLightPass::Shadow shadow;  // set by the shadow pass when it runs
+  ShadowLookup shadow;  // set by the shadow pass when it runs
 };
-
-// Validates the arguments (lights, settings, target) and decides the frame's facts.
-Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> lights,
-                              const RenderSettings& settings, const FrameTarget& target,
-                              uint32_t maxTextureSize, ProfileCache& profiles);
-
-Result<CharacterFacts> characterFacts(const FrameFacts& frame, uint32_t id, const Character& c,
-                                      ProfileCache& profiles);
 
 }  // namespace dermis

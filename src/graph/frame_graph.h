@@ -65,10 +65,6 @@ struct PassContext {
   // Run once the whole frame recorded without error: a host drops a failed list, and nothing may then
   // claim its results.
   std::vector<std::function<void()>>& onCommit;
-
-  // The character's resource named name + suffix; null when the plan keeps none.
-  rhi::TextureHandle texture(std::string_view suffix) const;
-  rhi::BufferHandle buffer(std::string_view suffix) const;
 };
 
 class FramePass {
@@ -118,14 +114,8 @@ struct FramePassDeps {
   TextureLightPass& textureLight;
   const DilationPass& dilation;
 };
+// The one list of the frame's passes, in recording order (renderer/frame_passes.h).
 using FramePassList = std::vector<std::unique_ptr<FramePass>>;
-
-// The one list of the frame's passes, in recording order (renderer/frame_passes.cpp).
-Result<FramePassList> makeFramePasses(const FramePassDeps& deps);
-
-// The character's light texture as the texture-light pass declares it (also what recordTextureLighting and
-// addCharacter allocate).
-ResourceDecl lightTextureResource(const Character& c, uint32_t width, uint32_t height);
 
 // "name[DEFINE 1,OTHER 2]", or the name alone without defines.
 std::string shaderVariant(const char* shader, const std::vector<std::string>& defines);

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "graph/frame_graph.h"
+#include "passes/character.h"
+#include "passes/texture_light_pass.h"
 
 namespace dermis {
 
@@ -45,8 +47,9 @@ struct BlurTextures {
 };
 inline BlurTextures blurTextures(const PassContext& context) {
   const bool dilated = context.facts.keepsDilated;
-  return {context.texture(dilated ? ".dilated" : ".light"),
-          context.texture(dilated ? ".stretch" : ".stretch_raw"), context.texture(".blurred")};
+  return {context.character.texture(dilated ? ".dilated" : ".light"),
+          context.character.texture(dilated ? ".stretch" : ".stretch_raw"),
+          context.character.texture(".blurred")};
 }
 
 }  // namespace dermis

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,17 +33,24 @@ struct Character {
   uint32_t minLightExtent = 0;
   float lightTexelsPerPixel = 2.0f;
 
-  // The blur's stretch map (core/character_blur.h): rasterised, and dilated with the light's band.
+  // The blur's stretch map (passes/stretch_pass.h): rasterised, and dilated with the light's band.
   float millimetresPerUnit = 1000.0f;
   double finestMmPerTexelModel = 0.0;  // StretchPass::finestMmPerTexel of the rest mesh, before modelToWorld
   bool stretchStale = true;            // set by addCharacter, a changed transform and every new pose
   uint32_t stretchBand = 0;            // the dilation band the stretch map was made with (0: not dilated)
 
-  // The resources the texture-space passes write, named name + suffix (".light", ".dilated", ".blurred",
+  // The resources the texture-space passes write, named name + suffix (texture(suffix), buffer(suffix))
+  // (".light", ".dilated", ".blurred",
   // ...), all lightWidth x lightHeight; each exists only while the frame plan's passes declare it (the fitter
   // frees what they stop declaring and reallocates on a size change).
   uint32_t lightWidth = 0, lightHeight = 0;
   ResourceSet resources;
+  rhi::TextureHandle texture(std::string_view suffix) const {
+    return resources.texture(name + std::string(suffix));
+  }
+  rhi::BufferHandle buffer(std::string_view suffix) const {
+    return resources.buffer(name + std::string(suffix));
+  }
 
   // Change detection: bumped by setJointMatrices and setTransform (the material cannot change after
   // addCharacter). skinnedPoseVersion is the pose the vertex buffer holds.

@@ -5,7 +5,9 @@
 
 #include "gpu/gpu_types.h"
 #include "graph/frame_graph.h"
+#include "passes/character.h"
 #include "passes/compute_pass.h"
+#include "passes/texture_light_pass.h"
 
 namespace dermis {
 namespace {
@@ -170,9 +172,10 @@ class DilationFramePass final : public TypedFramePass<std::monostate> {
   }
   Status run(PassContext& context, const std::monostate&) override {
     const CharacterFacts& facts = context.facts;
-    pass_.record(context.list, {context.texture(".light"), context.texture(".dilated"),
-                                context.buffer(".seeds.ping"), context.buffer(".seeds.pong"),
-                                facts.lightWidth, facts.lightHeight, facts.dilationBandTexels});
+    pass_.record(context.list,
+                 {context.character.texture(".light"), context.character.texture(".dilated"),
+                  context.character.buffer(".seeds.ping"), context.character.buffer(".seeds.pong"),
+                  facts.lightWidth, facts.lightHeight, facts.dilationBandTexels});
     return okStatus();
   }
 

@@ -8,6 +8,7 @@
 #include "gpu/gpu_types.h"
 #include "graph/frame_graph.h"
 #include "model/key_light.h"
+#include "passes/character.h"
 
 namespace dermis {
 
@@ -279,9 +280,9 @@ class FinalFramePass final : public TypedFramePass<FinalPass::Config> {
  private:
   // The last texture the texture-space chain writes: blurred, else dilated, else the light.
   static rhi::TextureHandle diffuse(const PassContext& context) {
-    if (context.facts.keepsBlurred) return context.texture(".blurred");
-    if (context.facts.keepsDilated) return context.texture(".dilated");
-    return context.texture(".light");
+    if (context.facts.keepsBlurred) return context.character.texture(".blurred");
+    if (context.facts.keepsDilated) return context.character.texture(".dilated");
+    return context.character.texture(".light");
   }
   Result<const FinalPass*> passFor(PassContext& context, const FinalPass::Config& config) {
     const uint32_t key = FinalPass::key(config);

@@ -19,6 +19,7 @@
 #include <glm/glm.hpp>
 
 #include "dermis/lights.h"
+#include "gpu/final_output.h"
 #include "gpu/gpu_material.h"
 #include "gpu/gpu_mesh.h"
 #include "gpu/shader_cache.h"
@@ -28,13 +29,7 @@ namespace dermis {
 
 class FinalPass {
  public:
-  enum class Output : uint8_t {
-    // RGBA16F: radiance x pi (see specular.glsl), alpha 1 where the mesh is drawn.
-    LinearHdr,
-    // RGBA8_SRGB: times the exposure, through Narkowicz's ACES filmic fit (tonemap.glsl), sRGB-encoded on
-    // write.
-    ToneMappedSrgb,
-  };
+  using Output = FinalOutput;
   static constexpr rhi::Format kDepthFormat = rhi::Format::D32F;
   static constexpr rhi::Format kLightFormat = rhi::Format::RGBA16F;
   static rhi::Format colorFormat(Output output);

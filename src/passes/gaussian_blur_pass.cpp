@@ -125,8 +125,9 @@ class SeparableBlurFramePass final : public TypedFramePass<std::monostate> {
     inputs.source = textures.source;
     inputs.stretch = textures.stretch;
     inputs.target = textures.target;
-    inputs.scratch = {context.texture(".gaussian_horizontal"), context.texture(".gaussian_step"),
-                      context.texture(".gaussian_sum")};
+    inputs.scratch = {context.character.texture(".gaussian_horizontal"),
+                      context.character.texture(".gaussian_step"),
+                      context.character.texture(".gaussian_sum")};
     inputs.width = context.facts.lightWidth;
     inputs.height = context.facts.lightHeight;
     inputs.taps = context.frame.settings.gaussianTaps;

@@ -2,6 +2,8 @@
 
 #include "gpu/gpu_types.h"
 #include "graph/frame_graph.h"
+#include "passes/character.h"
+#include "passes/texture_light_pass.h"
 
 namespace dermis {
 

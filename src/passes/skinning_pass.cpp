@@ -3,6 +3,7 @@
 #include <glm/glm.hpp>
 
 #include "graph/frame_graph.h"
+#include "passes/character.h"
 #include "passes/compute_pass.h"
 
 namespace dermis {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "graph/frame_graph.h"
+#include "passes/character.h"
 #include "passes/dilation_pass.h"
 
 namespace dermis {
@@ -135,13 +136,14 @@ class StretchFramePass final : public TypedFramePass<uint32_t> {  // config: the
     Character& c = context.character;
     const uint32_t w = context.facts.lightWidth, h = context.facts.lightHeight;
     pass_.record(context.list, {&c.geometry.mesh(), c.modelToWorld, c.millimetresPerUnit,
-                                context.texture(".stretch_raw"), w, h});
+                                context.character.texture(".stretch_raw"), w, h});
     // The light's dilation this frame left each texel's nearest chart texel in the seed buffers, and the
     // stretch map covers the same texels: resolving with those seeds is the whole dilation.
     if (context.facts.keepsDilated)
-      dilation_.recordResolve(context.list,
-                              {context.texture(".stretch_raw"), context.texture(".stretch"),
-                               context.buffer(".seeds.ping"), context.buffer(".seeds.pong"), w, h, band});
+      dilation_.recordResolve(
+          context.list,
+          {context.character.texture(".stretch_raw"), context.character.texture(".stretch"),
+           context.character.buffer(".seeds.ping"), context.character.buffer(".seeds.pong"), w, h, band});
     context.onCommit.push_back([&c, band] {
       c.stretchStale = false;
       c.stretchBand = band;

@@ -7,6 +7,7 @@
 #include "gpu/gpu_types.h"
 #include "graph/frame_graph.h"
 #include "model/key_light.h"
+#include "passes/character.h"
 
 namespace dermis {
 
@@ -15,18 +16,6 @@ namespace {
 constexpr uint32_t kParamsBinding = 0;
 constexpr uint32_t kShadowMapBinding = 1;
 constexpr uint32_t kBlurSizeMapBinding = 2;
-
-// The smallest of kPcfTapCounts >= taps (the largest for more).
-uint32_t supportedTaps(uint32_t taps) {
-  for (uint32_t count : TextureLightPass::kPcfTapCounts)
-    if (count >= taps) return count;
-  return TextureLightPass::kPcfTapCounts.back();
-}
-
-uint32_t tapIndex(uint32_t taps) {
-  const auto& counts = TextureLightPass::kPcfTapCounts;
-  return uint32_t(std::find(counts.begin(), counts.end(), supportedTaps(taps)) - counts.begin());
-}
 
 // x in [lo, hi]; NaN gives lo.
 float clampOrLow(float x, float lo, float hi) {
@@ -40,18 +29,13 @@ std::string TextureLightPass::variantName(Features features) {
   if (features.shadows) name += "+shadows";
   if (features.forwardScatter) name += "+scatter";
   if (features.blurSizeMap) name += "+blur_size_map";
-  if (features.shadows && supportedTaps(features.pcfTaps) > 1)
-    name += "+pcf" + std::to_string(supportedTaps(features.pcfTaps));
+  if (features.shadows && supportedShadowPcfTaps(features.pcfTaps) > 1)
+    name += "+pcf" + std::to_string(supportedShadowPcfTaps(features.pcfTaps));
   return name;
 }
 
 uint32_t TextureLightPass::supportedPcfTaps(uint32_t taps) {
-  return supportedTaps(taps);
-}
-
-uint32_t TextureLightPass::Features::index() const {
-  const uint32_t bits = uint32_t(shadows) | uint32_t(forwardScatter) << 1 | uint32_t(blurSizeMap) << 2;
-  return bits + 8 * (shadows ? tapIndex(pcfTaps) : 0);
+  return supportedShadowPcfTaps(taps);
 }
 
 Result<TextureLightPass> TextureLightPass::create(rhi::Device& device, ShaderCache& shaders) {
@@ -72,7 +56,7 @@ TextureLightPass::Features TextureLightPass::featuresOf(const Inputs& inputs) {
   features.shadows = !inputs.shadow.map.isNull() && keyLightIndex(inputs.lights.first(lightCount)) >= 0;
   features.forwardScatter = inputs.scatterStrength > 0.0f;
   features.blurSizeMap = !inputs.blurSizeMap.isNull();
-  features.pcfTaps = features.shadows ? supportedTaps(inputs.shadow.pcfTaps) : 1;
+  features.pcfTaps = features.shadows ? supportedShadowPcfTaps(inputs.shadow.pcfTaps) : 1;
   return features;
 }
 
@@ -80,7 +64,7 @@ std::vector<std::string> TextureLightPass::defines(Features features) {
   std::vector<std::string> defines;
   if (features.shadows) {
     defines.push_back("DERMIS_SHADOWS 1");
-    defines.push_back("DERMIS_PCF_TAPS " + std::to_string(supportedTaps(features.pcfTaps)));
+    defines.push_back("DERMIS_PCF_TAPS " + std::to_string(supportedShadowPcfTaps(features.pcfTaps)));
   }
   if (features.forwardScatter) defines.push_back("DERMIS_FORWARD_SCATTER 1");
   if (features.blurSizeMap) defines.push_back("DERMIS_BLUR_SIZE_MAP 1");
@@ -232,7 +216,7 @@ class TextureLightFramePass final : public TypedFramePass<std::monostate> {
     light.mesh = &c.geometry.mesh();
     light.modelToWorld = c.modelToWorld;
     light.lights = context.frame.lights;
-    light.target = context.texture(".light");
+    light.target = context.character.texture(".light");
     light.width = context.facts.lightWidth;
     light.height = context.facts.lightHeight;
     light.cameraPosition = context.frame.camera.position;

@@ -32,9 +32,13 @@
 #include "gpu/gpu_mesh.h"
 #include "gpu/gpu_types.h"
 #include "gpu/shader_cache.h"
+#include "gpu/texture_light_features.h"
+#include "graph/resource_fitter.h"
 #include "model/shadow_fit.h"
 
 namespace dermis {
+
+struct Character;
 
 class TextureLightPass {
  public:
@@ -43,41 +47,16 @@ class TextureLightPass {
   // DERMIS_LIGHT_TEXTURE_MAX, the largest finite half: irradiance and blur size are clamped to it, so a point
   // light on the surface (its distance clamped to 1e-4) still gives finite texels.
   static constexpr float kMaxValue = 65504.0f;
-  // PCF tap counts a variant can compile in (DERMIS_PCF_TAPS); Shadow::pcfTaps rounds up to the next one.
-  static constexpr std::array<uint32_t, 5> kPcfTapCounts = {1, 4, 8, 16, 32};
+  static constexpr std::array<uint32_t, 5> kPcfTapCounts = kShadowPcfTapCounts;
   static constexpr uint32_t kMaxPcfTaps = kPcfTapCounts.back();
 
-  // The feature key: which optional terms a pipeline variant compiles in.
-  struct Features {
-    bool shadows = false;         // DERMIS_SHADOWS
-    bool forwardScatter = false;  // DERMIS_FORWARD_SCATTER
-    bool blurSizeMap = false;     // DERMIS_BLUR_SIZE_MAP
-    uint32_t pcfTaps = 1;         // DERMIS_PCF_TAPS, one of kPcfTapCounts; ignored without shadows
-    uint32_t index() const;       // 0 .. kVariantCount - 1, unique per distinct variant
-    friend bool operator==(Features a, Features b) { return a.index() == b.index(); }
-  };
+  using Features = TextureLightFeatures;
   static constexpr uint32_t kVariantCount = 8 * kPcfTapCounts.size();
 
   // Creates the featureless variant (plain N.L, alpha 1) and the samplers.
   static Result<TextureLightPass> create(rhi::Device& device, ShaderCache& shaders);
 
-  // The key light's shadow map and how to test against it.
-  struct Shadow {
-    rhi::TextureHandle map;       // ShadowPass::kDepthFormat, Sampled usage; null: no shadows
-    ShadowProjection projection;  // the one the map was rendered with (fitShadowProjection)
-    uint32_t size = 0;            // texels along each side of `map`
-    // Normal offset k in shadow-map texels (see shadow.glsl). A bilinear lookup reads texel centres up to
-    // sqrt(2) texels away across the surface's slope, PCF taps pcfRadiusTexels more, and k must exceed that
-    // reach to keep grazing surfaces free of acne: the default suits one tap; use k >= pcfRadiusTexels + 1.5
-    // with PCF.
-    float normalOffsetTexels = 2.0f;
-    float depthBias = 1e-4f;  // subtracted from the reference depth (clip depth, [0, 1])
-    // 1 = one hardware-filtered (bilinear PCF) lookup; otherwise rounded up to one of kPcfTapCounts (at most
-    // 32), which the variant compiles in.
-    uint32_t pcfTaps = 1;
-    float pcfRadiusTexels = 1.0f;   // disc radius of taps > 1
-    float faceShadowFactor = 1.0f;  // lit = mix(1, visibility, factor); clamped to [0, 1], NaN counts as 0
-  };
+  using Shadow = ShadowLookup;
 
   struct Inputs {
     const GpuMesh* mesh = nullptr;
@@ -134,5 +113,9 @@ class TextureLightPass {
   rhi::OwnedSampler blurSizeLinear_;
   rhi::OwnedSampler blurSizeNearest_;
 };
+
+// The character's light texture as the texture-light pass declares it (also what recordTextureLighting and
+// addCharacter allocate).
+ResourceDecl lightTextureResource(const Character& c, uint32_t width, uint32_t height);
 
 }  // namespace dermis

@@ -1,7 +1,7 @@
 // Deciding the frame's facts once: the arguments checked, the key light, the kernel and what the profile
 // gives it; per character the light-texture size (from screen coverage, with hysteresis), the bounds, the
 // blur's band and kernel, and whether last frame's lighting can be reused.
-#include "graph/frame_facts.h"
+#include "renderer/decide_facts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,8 @@
 
 #include "dermis/skeleton.h"
 #include "model/key_light.h"
+#include "passes/final_pass.h"
+#include "passes/texture_light_pass.h"
 
 namespace dermis {
 namespace {

@@ -1,7 +1,7 @@
 // The one list of the frame's passes, in recording order. A pass declares itself in its own file (a
 // FramePass: setup and execute) and is added here by one entry; alternatives for one slot (the blur kernels)
 // are listed together, and the plan takes the first that does not decline the frame.
-#include "graph/frame_graph.h"
+#include "renderer/frame_passes.h"
 
 namespace dermis {
 
@@ -40,14 +40,6 @@ Result<FramePassList> makeFramePasses(const FramePassDeps& deps) {
     passes.push_back(std::move(pass));
   }
   return passes;
-}
-
-rhi::TextureHandle PassContext::texture(std::string_view suffix) const {
-  return character.resources.texture(character.name + std::string(suffix));
-}
-
-rhi::BufferHandle PassContext::buffer(std::string_view suffix) const {
-  return character.resources.buffer(character.name + std::string(suffix));
 }
 
 }  // namespace dermis

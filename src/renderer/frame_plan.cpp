@@ -85,14 +85,6 @@ uint64_t FramePlan::resourceBytes() const {
   return bytes;
 }
 
-std::string shaderVariant(const char* shader, const std::vector<std::string>& defines) {
-  std::string name = shader;
-  if (defines.empty()) return name;
-  name += "[";
-  for (size_t i = 0; i < defines.size(); ++i) name += (i ? "," : "") + defines[i];
-  return name + "]";
-}
-
 Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<const Light> lights,
                                                const RenderSettings& settings,
                                                const FrameTarget& target) const {

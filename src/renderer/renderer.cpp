@@ -5,6 +5,7 @@
 
 #include "passes/shadow_pass.h"
 #include "passes/stretch_pass.h"
+#include "renderer/frame_passes.h"
 #include "renderer/renderer_impl.h"
 
 namespace dermis {

@@ -21,6 +21,7 @@
 #include "passes/refine_pass.h"
 #include "passes/skinning_pass.h"
 #include "passes/texture_light_pass.h"
+#include "renderer/decide_facts.h"
 
 namespace dermis {
 
