@@ -23,6 +23,11 @@ add_test(NAME tests.gl_devices_are_checked
           -P "${CMAKE_CURRENT_SOURCE_DIR}/support/check_gl_devices_are_checked.cmake")
 set_tests_properties(tests.gl_devices_are_checked PROPERTIES LABELS unit)
 
+# The runtime's sources include only down their layers (model < gpu < graph < passes < renderer).
+add_test(NAME tests.src_includes_run_down_the_layers
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-layers.py" "${PROJECT_SOURCE_DIR}/src")
+set_tests_properties(tests.src_includes_run_down_the_layers PROPERTIES LABELS unit)
+
 # dermis_add_test(<name> LABEL <unit|gl|...> SOURCES <files...> LIBRARIES <targets...> [ONE_PROCESS])
 # Each GoogleTest case becomes its own CTest test, except with ONE_PROCESS: binaries linking OpenImageIO pay
 # about 1.4 s of shared-library loading per process, so they run as a single CTest test.
