@@ -87,7 +87,7 @@ Result<Hierarchy> importHierarchy(const tinygltf::Model& model) {
 
   // Kahn's algorithm, always taking the smallest ready index: the result is glTF order whenever glTF order
   // already lists parents first, and nodes never reached lie on a cycle (every node has at most one parent by
-  // now).
+  // this point).
   Hierarchy hierarchy;
   hierarchy.skeletonIndexOf.assign(count, UINT32_MAX);
   std::vector<std::vector<uint32_t>> childrenOf(count);

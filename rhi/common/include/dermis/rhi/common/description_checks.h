@@ -24,7 +24,7 @@ Status checkBufferDesc(const BufferDesc& desc, std::span<const std::byte> initia
 Status checkBufferRange(const BufferDesc& desc, uint64_t offset, uint64_t size, const char* call);
 
 // Usage the format cannot serve ("cannot be a storage image"), or null. GL would accept some of these and
-// fail later (an sRGB image unit, a BC5 framebuffer); the RHI rejects them at creation for every backend.
+// fail later (an sRGB image unit, a BC5 framebuffer); the RHI refuses them at creation for every backend.
 const char* usageProblem(const FormatInfo& info, TextureUsage usage);
 
 // Usage, size, mip count, usage the format can serve and block alignment. `storable`: the backend can store
