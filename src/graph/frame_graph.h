@@ -38,7 +38,7 @@ struct PassSetup {
   // The shader variants it uses when it runs, e.g. "final.frag[DERMIS_SPECULAR 1]".
   std::vector<std::string> shaderVariants;
   // What the character keeps for it while the pass is in the chain, whether it runs this frame or its
-  // result is reused; named character name + suffix (PassContext::texture).
+  // result is reused; named character name + suffix (Character::texture).
   std::vector<ResourceDecl> resources;
   std::any config;  // the pass's typed config, handed back to its execute
 
