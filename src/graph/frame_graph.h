@@ -1,7 +1,7 @@
 // The frame graph, in the shape of Filament's FrameGraph: each pass of a character's frame declares itself
 // (setup: whether it runs or why not, its variant and shader variants, the resources it keeps with format,
 // usage and size, and its typed config); planFrame collects the declarations of the one list
-// (core/frame_passes.cpp), one fitter allocates what they keep (core/resource_fitter.h), and recordFrame
+// (renderer/frame_passes.cpp), one fitter allocates what they keep (graph/resource_fitter.h), and recordFrame
 // hands each planned pass its config and the resolved resources (execute).
 //
 // A slot of the plan (PlannedPass) may have alternative implementations, e.g. the blur kernels: the list
@@ -18,10 +18,10 @@
 #include <string_view>
 #include <vector>
 
-#include "core/frame_facts.h"
-#include "core/resource_fitter.h"
-#include "core/shader_cache.h"
 #include "dermis/frame_plan.h"
+#include "gpu/shader_cache.h"
+#include "graph/frame_facts.h"
+#include "graph/resource_fitter.h"
 
 namespace dermis {
 
@@ -38,7 +38,7 @@ struct PassSetup {
   // The shader variants it uses when it runs, e.g. "final.frag[DERMIS_SPECULAR 1]".
   std::vector<std::string> shaderVariants;
   // What the character keeps for it while the pass is in the chain, whether it runs this frame or its
-  // result is reused; named character name + suffix (PassContext::texture).
+  // result is reused; named character name + suffix (Character::texture).
   std::vector<ResourceDecl> resources;
   std::any config;  // the pass's typed config, handed back to its execute
 
@@ -65,10 +65,6 @@ struct PassContext {
   // Run once the whole frame recorded without error: a host drops a failed list, and nothing may then
   // claim its results.
   std::vector<std::function<void()>>& onCommit;
-
-  // The character's resource named name + suffix; null when the plan keeps none.
-  rhi::TextureHandle texture(std::string_view suffix) const;
-  rhi::BufferHandle buffer(std::string_view suffix) const;
 };
 
 class FramePass {
@@ -118,14 +114,8 @@ struct FramePassDeps {
   TextureLightPass& textureLight;
   const DilationPass& dilation;
 };
+// The one list of the frame's passes, in recording order (renderer/frame_passes.h).
 using FramePassList = std::vector<std::unique_ptr<FramePass>>;
-
-// The one list of the frame's passes, in recording order (core/frame_passes.cpp).
-Result<FramePassList> makeFramePasses(const FramePassDeps& deps);
-
-// The character's light texture as the texture-light pass declares it (also what recordTextureLighting and
-// addCharacter allocate).
-ResourceDecl lightTextureResource(const Character& c, uint32_t width, uint32_t height);
 
 // "name[DEFINE 1,OTHER 2]", or the name alone without defines.
 std::string shaderVariant(const char* shader, const std::vector<std::string>& defines);

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/renderer_impl.h"
 #include "passes/shadow_pass.h"
 #include "passes/stretch_pass.h"
+#include "renderer/frame_passes.h"
+#include "renderer/renderer_impl.h"
 
 namespace dermis {
 

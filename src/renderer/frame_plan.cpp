@@ -1,9 +1,9 @@
-// Building the frame plan: the frame's facts decided once (core/frame_facts.h), then per character a loop
-// over the one list of pass declarations (core/frame_passes.cpp) collecting which passes run, their variants,
-// shader variants and resources. frame.cpp executes the plan; frame_plan_format.cpp prints it.
+// Building the frame plan: the frame's facts decided once (graph/frame_facts.h), then per character a loop
+// over the one list of pass declarations (renderer/frame_passes.cpp) collecting which passes run, their
+// variants, shader variants and resources. frame.cpp executes the plan; frame_plan_format.cpp prints it.
 #include <set>
 
-#include "core/renderer_impl.h"
+#include "renderer/renderer_impl.h"
 
 namespace dermis {
 namespace {
@@ -83,14 +83,6 @@ uint64_t FramePlan::resourceBytes() const {
   for (const CharacterPlan& c : characters)
     for (const PlannedResource& r : c.resources) bytes += r.bytes;
   return bytes;
-}
-
-std::string shaderVariant(const char* shader, const std::vector<std::string>& defines) {
-  std::string name = shader;
-  if (defines.empty()) return name;
-  name += "[";
-  for (size_t i = 0; i < defines.size(); ++i) name += (i ? "," : "") + defines[i];
-  return name + "]";
 }
 
 Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<const Light> lights,
