@@ -1,12 +1,13 @@
 #version 450
-// One 1D pass of the separable Gaussian kernels (BlurKernel::SeparableSumOfGaussians, SeparableGaussian): one
-// invocation per texel. Intermediate results and the weighted sum are RGBA32F, so a chain of up to a dozen
-// passes rounds to half float once, at the end.
+// One 1D pass of the separable Gaussian kernels (BlurKernel::SeparableSumOfGaussians, SeparableGaussian): a work
+// group is a tile of DERMIS_GAUSSIAN_ROWS rows (columns along v) of DERMIS_GAUSSIAN_ROW texels, one invocation
+// per texel (gaussian_blur.glsl). Intermediate results and the weighted sum are RGBA32F, so a chain of up to a
+// dozen passes rounds to half float once, at the end.
 //   default:             result = blur(source); the sum initialised (mode 1) or added to (mode 2)
 //   DERMIS_GAUSSIAN_LAST: output (RGBA16F) = sum + weight x blur(source), nothing else written
 #include "include/dermis/gaussian_blur.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = DERMIS_GAUSSIAN_ROW, local_size_y = DERMIS_GAUSSIAN_ROWS) in;
 
 layout(std140, binding = 0) uniform GaussianParams { DermisGaussianParams params; };
 layout(binding = 1) uniform sampler2D source;
@@ -19,16 +20,19 @@ layout(rgba32f, binding = 4) writeonly uniform image2D result;
 #endif
 
 void main() {
-  ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  DermisGaussianPlace place = dermisGaussianPlace(params);
+  dermisGaussianLoadTile(source, params, place);
+  ivec2 texel = place.texel;
   if (any(greaterThanEqual(texel, params.size.xy))) return;
-  vec4 blurred = dermisGaussianBlur(source, stretch, texel, params);
+  vec4 blurred = dermisGaussianBlur(source, stretch, place, params);
 #ifdef DERMIS_GAUSSIAN_LAST
   vec4 sum = imageLoad(weightedSum, texel);
   imageStore(blurredLight, texel, vec4(sum.rgb + params.weight.xyz * blurred.rgb, blurred.a));
 #else
   imageStore(result, texel, blurred);
   if (params.mode.x == 1) {
-    imageStore(weightedSum, texel, vec4(params.identity.xyz * texelFetch(source, texel, 0).rgb, 0.0));
+    vec4 light = dermisGaussianTile[place.row][place.along - place.spanStart];
+    imageStore(weightedSum, texel, vec4(params.identity.xyz * light.rgb, 0.0));
   } else if (params.mode.x == 2) {
     vec4 sum = imageLoad(weightedSum, texel);
     imageStore(weightedSum, texel, vec4(sum.rgb + params.weight.xyz * blurred.rgb, 0.0));

@@ -8,7 +8,9 @@ namespace dermis {
 namespace {
 
 enum Binding : uint32_t { kParams = 0, kSource = 1, kStretch = 2, kSum = 3, kOutput = 4 };
-constexpr uint32_t kTile = 8;  // local_size_x and _y of gaussian_blur.comp
+// gaussian_blur.glsl's tile: DERMIS_GAUSSIAN_ROW texels along the pass direction, DERMIS_GAUSSIAN_ROWS
+// across.
+constexpr uint32_t kTileAlong = 64, kTileAcross = 4;
 enum Mode : int { kNone = 0, kInit = 1, kAdd = 2 };
 
 }  // namespace
@@ -63,7 +65,9 @@ void GaussianBlurPass::record(rhi::CommandList& list, const Inputs& in) const {
     list.bindTexture(kStretch, in.stretch, sampler_.get());
     list.bindStorageTexture(kSum, s.sum);
     list.bindStorageTexture(kOutput, output);
-    list.dispatch((in.width + kTile - 1) / kTile, (in.height + kTile - 1) / kTile);
+    const bool alongU = uniforms.size.w == 0;
+    const uint32_t along = alongU ? in.width : in.height, across = alongU ? in.height : in.width;
+    list.dispatch((along + kTileAlong - 1) / kTileAlong, (across + kTileAcross - 1) / kTileAcross);
   };
   for (size_t k = 0; k < kernel.steps.size(); ++k) {
     const GaussianStep& step = kernel.steps[k];

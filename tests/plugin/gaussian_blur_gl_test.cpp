@@ -153,6 +153,41 @@ INSTANTIATE_TEST_SUITE_P(Kernels, SeparableKernels,
                            return name + "_" + std::to_string(std::get<1>(param.param)) + "taps";
                          });
 
+// The shared-memory tile (gaussian_blur.glsl: rows of 64 texels plus a 64-texel margin either side, 4 rows a
+// work group) at texture and tile borders: the head's dilated light (chart borders and uncovered texels cut
+// by tile borders) at a size that is no multiple of the tile in either direction, on constant stretches at
+// which the sum of Gaussians' widest reach lies inside the margin (0.4 mm: 21 texels), straddles it
+// (0.12 mm: 68 texels) and lies far past it (0.03 mm: 272 texels, every outer tap read from the texture).
+// Every texel against the CPU reference.
+class GaussianTileBorders : public GaussianBlurGl, public ::testing::WithParamInterface<float> {};
+
+TEST_P(GaussianTileBorders, MatchesTheCpuReferenceEverywhere) {
+  const float mmPerTexel = GetParam();
+  constexpr uint32_t kWidth = 203, kHeight = 134, kBand = 10;
+  rhi::OwnedTexture raw =
+      createTexture(kWidth, kHeight, headLightWithBlurSizes(kWidth, kHeight).values, "head");
+  rhi::OwnedTexture source = dilate(raw.get(), kWidth, kHeight, kBand);
+  rhi::OwnedTexture stretch = constantStretch(kWidth, kHeight, mmPerTexel);
+  const TexturePixels input = read(source.get(), kWidth, kHeight);
+  const TexturePixels stretchPixels = read(stretch.get(), kWidth, kHeight);
+  for (BlurKernel kind : {BlurKernel::SeparableSumOfGaussians, BlurKernel::SeparableGaussian}) {
+    SCOPED_TRACE(blurKernelName(kind));
+    const SeparableKernel kernel = kernelFor(DiffusionProfile::sixGaussianSkin(), kind, mmPerTexel);
+    const TexturePixels out = run(source.get(), stretch.get(), kWidth, kHeight, kernel, 7);
+    const Comparison result = compare(input, out, referenceSeparableBlur(input, stretchPixels, kernel, 7));
+    EXPECT_EQ(result.mismatches, 0u) << "max relative error " << result.maxRelativeError;
+    EXPECT_EQ(result.poisoned, 0u);
+    EXPECT_EQ(result.nonFinite, 0u);
+    EXPECT_EQ(result.alphaChanged, 0u);
+    EXPECT_LT(result.ambiguous, result.compared / 1000 + 1);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Reaches, GaussianTileBorders, ::testing::Values(0.4f, 0.12f, 0.03f),
+                         [](const auto& param) {
+                           return "mm_per_texel_" + std::to_string(int(std::lround(param.param * 100)));
+                         });
+
 // Sum out over sum in on the interior (farther than the kernel's reach from the edges), constant stretch at
 // which d'Eon's narrowest Gaussian (sigma 0.08 mm) is sub-texel and becomes the identity: energy is kept.
 TEST_F(GaussianBlurGl, SixGaussianFitConservesEnergyWithASubTexelGaussian) {
