@@ -108,7 +108,7 @@ struct GaussianBlurUniforms {
   glm::vec4 weight;    // xyz: weight of the step's result in the output
   glm::vec4 identity;  // xyz: weight of the unblurred light
   glm::ivec4 size;     // x, y: texture size; z: taps; w: direction (0 along u, 1 along v)
-  glm::ivec4 mode;     // x: accumulation (0 none, 1 init, 2 add)
+  glm::ivec4 mode;     // x: accumulation (0 none, 1 first, 2 add)
 };
 static_assert(sizeof(GaussianBlurUniforms) == 80);
 

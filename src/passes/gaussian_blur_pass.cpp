@@ -7,21 +7,20 @@
 namespace dermis {
 namespace {
 
-enum Binding : uint32_t { kParams = 0, kSource = 1, kStretch = 2, kSum = 3, kOutput = 4 };
+enum Binding : uint32_t { kParams = 0, kSource = 1, kStretch = 2, kSum = 3, kOutput = 4, kLight = 5 };
 // gaussian_blur.glsl's tile: DERMIS_GAUSSIAN_ROW texels along the pass direction, DERMIS_GAUSSIAN_ROWS
 // across.
 constexpr uint32_t kTileAlong = 64, kTileAcross = 4;
-enum Mode : int { kNone = 0, kInit = 1, kAdd = 2 };
+enum Mode : int { kNone = 0, kFirst = 1, kAdd = 2 };  // gaussian_blur.comp's sum: see there
 
 }  // namespace
 
 Result<GaussianBlurPass> GaussianBlurPass::create(rhi::Device& device, ShaderCache& shaders) {
   using rhi::BindingType;
-  const std::vector<rhi::BindingSlot> bindings = {{kParams, BindingType::UniformBuffer},
-                                                  {kSource, BindingType::SampledTexture},
-                                                  {kStretch, BindingType::SampledTexture},
-                                                  {kSum, BindingType::StorageTexture},
-                                                  {kOutput, BindingType::StorageTexture}};
+  const std::vector<rhi::BindingSlot> bindings = {
+      {kParams, BindingType::UniformBuffer},   {kSource, BindingType::SampledTexture},
+      {kStretch, BindingType::SampledTexture}, {kSum, BindingType::StorageTexture},
+      {kOutput, BindingType::StorageTexture},  {kLight, BindingType::SampledTexture}};
   GaussianBlurPass pass;
   DERMIS_ASSIGN_OR_RETURN(pass.pass_, createComputePipeline(device, shaders, "gaussian_blur.comp", bindings));
   DERMIS_ASSIGN_OR_RETURN(pass.last_, createComputePipeline(device, shaders, "gaussian_blur.comp", bindings,
@@ -65,6 +64,7 @@ void GaussianBlurPass::record(rhi::CommandList& list, const Inputs& in) const {
     list.bindTexture(kStretch, in.stretch, sampler_.get());
     list.bindStorageTexture(kSum, s.sum);
     list.bindStorageTexture(kOutput, output);
+    list.bindTexture(kLight, in.source, sampler_.get());
     const bool alongU = uniforms.size.w == 0;
     const uint32_t along = alongU ? in.width : in.height, across = alongU ? in.height : in.width;
     list.dispatch((along + kTileAlong - 1) / kTileAlong, (across + kTileAcross - 1) / kTileAcross);
@@ -77,10 +77,10 @@ void GaussianBlurPass::record(rhi::CommandList& list, const Inputs& in) const {
     uniforms.weight = glm::vec4(step.weight, 0.0f);
     uniforms.identity = glm::vec4(kernel.identityWeight, 0.0f);
     uniforms.size = glm::ivec4(int(in.width), int(in.height), int(in.taps), 0);
-    uniforms.mode = glm::ivec4(k == 0 ? kInit : kNone, 0, 0, 0);
+    uniforms.mode = glm::ivec4(kNone, 0, 0, 0);
     dispatch(pass_, k == 0 ? in.source : s.step, s.horizontal, uniforms);
     uniforms.size.w = 1;
-    uniforms.mode.x = kAdd;
+    uniforms.mode.x = k == 0 ? kFirst : kAdd;
     if (last)
       dispatch(last_, s.horizontal, in.target, uniforms);
     else

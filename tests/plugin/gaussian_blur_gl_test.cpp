@@ -156,9 +156,9 @@ INSTANTIATE_TEST_SUITE_P(Kernels, SeparableKernels,
 // The shared-memory tile (gaussian_blur.glsl: rows of 64 texels plus a 64-texel margin either side, 4 rows a
 // work group) at texture and tile borders: the head's dilated light (chart borders and uncovered texels cut
 // by tile borders) at a size that is no multiple of the tile in either direction, on constant stretches at
-// which the sum of Gaussians' widest reach lies inside the margin (0.4 mm: 21 texels), straddles it
-// (0.12 mm: 68 texels) and lies far past it (0.03 mm: 272 texels, every outer tap read from the texture).
-// Every texel against the CPU reference.
+// which the sum of Gaussians' widest step (3 x 2.33 mm at blur size 1; the head's blur sizes are 0.3-1)
+// reaches inside the margin (0.4 mm: up to 17 texels), across it (0.08 mm: 26-87 texels) and far past it
+// (0.02 mm: 105-350 texels). Every texel against the CPU reference.
 class GaussianTileBorders : public GaussianBlurGl, public ::testing::WithParamInterface<float> {};
 
 TEST_P(GaussianTileBorders, MatchesTheCpuReferenceEverywhere) {
@@ -183,7 +183,7 @@ TEST_P(GaussianTileBorders, MatchesTheCpuReferenceEverywhere) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Reaches, GaussianTileBorders, ::testing::Values(0.4f, 0.12f, 0.03f),
+INSTANTIATE_TEST_SUITE_P(Reaches, GaussianTileBorders, ::testing::Values(0.4f, 0.08f, 0.02f),
                          [](const auto& param) {
                            return "mm_per_texel_" + std::to_string(int(std::lround(param.param * 100)));
                          });

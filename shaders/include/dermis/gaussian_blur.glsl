@@ -13,9 +13,10 @@
 struct DermisGaussianParams {
   vec4 sigmaMm;   // xyz: sigma of this pass per channel, mm at blur size 1
   vec4 weight;    // xyz: weight of this step's result in the output (vertical passes)
-  vec4 identity;  // xyz: weight of the unblurred light (the first horizontal pass initialises the sum with it)
+  vec4 identity;  // xyz: weight of the unblurred light (the first vertical pass starts the sum with it)
   ivec4 size;     // xy: texture size; z: taps (odd); w: direction, 0 along u (x), 1 along v (y)
-  ivec4 mode;     // x: accumulation, 0 none, 1 init (sum = identity x source), 2 add (sum += weight x result)
+  ivec4 mode;     // x: accumulation, 0 none, 1 first (sum = identity x light + weight x result),
+                  //    2 add (sum += weight x result)
 };
 
 #define DERMIS_SUB_TEXEL_SIGMA 0.25
