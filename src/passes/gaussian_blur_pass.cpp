@@ -10,7 +10,7 @@ namespace {
 enum Binding : uint32_t { kParams = 0, kSource = 1, kStretch = 2, kSum = 3, kOutput = 4, kLight = 5 };
 // gaussian_blur.glsl's tile: DERMIS_GAUSSIAN_ROW texels along the pass direction, DERMIS_GAUSSIAN_ROWS
 // across.
-constexpr uint32_t kTileAlong = 64, kTileAcross = 4;
+constexpr uint32_t kTileAlong = 64, kTileAcross = 2;
 enum Mode : int { kNone = 0, kFirst = 1, kAdd = 2 };  // gaussian_blur.comp's sum: see there
 
 }  // namespace

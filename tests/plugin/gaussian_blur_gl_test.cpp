@@ -153,7 +153,7 @@ INSTANTIATE_TEST_SUITE_P(Kernels, SeparableKernels,
                            return name + "_" + std::to_string(std::get<1>(param.param)) + "taps";
                          });
 
-// The shared-memory tile (gaussian_blur.glsl: rows of 64 texels plus a 64-texel margin either side, 4 rows a
+// The shared-memory tile (gaussian_blur.glsl: rows of 64 texels plus a 64-texel margin either side, 2 rows a
 // work group) at texture and tile borders: the head's dilated light (chart borders and uncovered texels cut
 // by tile borders) at a size that is no multiple of the tile in either direction, on constant stretches at
 // which the sum of Gaussians' widest step (3 x 2.33 mm at blur size 1; the head's blur sizes are 0.3-1)
@@ -163,7 +163,7 @@ class GaussianTileBorders : public GaussianBlurGl, public ::testing::WithParamIn
 
 TEST_P(GaussianTileBorders, MatchesTheCpuReferenceEverywhere) {
   const float mmPerTexel = GetParam();
-  constexpr uint32_t kWidth = 203, kHeight = 134, kBand = 10;
+  constexpr uint32_t kWidth = 203, kHeight = 135, kBand = 10;
   rhi::OwnedTexture raw =
       createTexture(kWidth, kHeight, headLightWithBlurSizes(kWidth, kHeight).values, "head");
   rhi::OwnedTexture source = dilate(raw.get(), kWidth, kHeight, kBand);

@@ -28,9 +28,10 @@ struct DermisGaussianParams {
 #define DERMIS_GAUSS_HERMITE_3_CENTRE_WEIGHT 4.0
 #define DERMIS_MIN_MM_PER_TEXEL 1e-3
 
-// The tile: GaussianBlurPass's dispatch sizes follow ROW and ROWS (kTileAlong, kTileAcross there).
+// The tile: GaussianBlurPass's dispatch sizes follow ROW and ROWS (kTileAlong, kTileAcross there). 128
+// invocations, the most Vulkan guarantees.
 #define DERMIS_GAUSSIAN_ROW 64
-#define DERMIS_GAUSSIAN_ROWS 4
+#define DERMIS_GAUSSIAN_ROWS 2
 #define DERMIS_GAUSSIAN_MARGIN 64
 #define DERMIS_GAUSSIAN_SPAN (DERMIS_GAUSSIAN_ROW + 2 * DERMIS_GAUSSIAN_MARGIN)
 
