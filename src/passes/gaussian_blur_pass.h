@@ -4,10 +4,12 @@
 // in the light's alpha), and adds weight_k x its result to the output, which starts as the identity weight x
 // the light. The kernel is shaders/include/dermis/gaussian_blur.glsl (tap, weight, drop and sub-texel rules).
 //
-// Cost: 2 dispatches per step, each (taps) x (2 texel fetches) per channel and texel (one set shared by
-// all channels when their sigmas are equal, as in the sum of Gaussians); 6 steps at most for d'Eon's fit
-// (5 at usual resolutions, where its narrowest Gaussian is sub-texel). Scratch: three RGBA32F textures of the
-// light's size (Scratch), allocated only for characters that use these kernels.
+// Cost: 2 dispatches per step (each 1D pass needs the previous one's result over its whole reach); 6 steps at
+// most for d'Eon's fit (5 at usual resolutions, where its narrowest Gaussian is sub-texel). Each pass loads
+// its work group's rows plus a margin into shared memory (3 texture reads a texel) and reads (taps) x 2
+// texels from there per distinct sigma (one set for all channels in the sum of Gaussians);
+// docs/performance.md has the cost model. Scratch: three RGBA32F textures of the light's size (Scratch),
+// allocated only for characters that use these kernels.
 #pragma once
 
 #include <cstdint>
