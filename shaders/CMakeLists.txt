@@ -17,6 +17,7 @@ set(DERMIS_ENTRY_SHADERS
     shadow.vert
     stretch.vert
     stretch.frag
+    stretch.comp
     gaussian_blur.comp)
 
 add_library(dermis_shaders STATIC src/embedded.cpp)

@@ -3,7 +3,9 @@
 // surface map (passes/texel_surface_map.h), interpolates the posed vertices of its triangle at the stored
 // barycentrics and lights that point with the raster pass's own code (include/dermis/texture_light.glsl).
 // Gutter texels light the surface extrapolated past their chart, their blur size read at the nearest point of
-// the triangle; empty texels get (0, 0, 0, 0), as the raster pass's clear leaves them.
+// the triangle; empty texels get (0, 0, 0, 0), as the raster pass's clear leaves them. One group per listed
+// tile (texel_tiles.glsl): tiles the map lists as empty are not touched.
+#include "include/dermis/texel_tiles.glsl"
 #include "include/dermis/texture_light.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -19,11 +21,16 @@ layout(std430, binding = 4) readonly buffer Triangles { uint triangleVertices[];
 // Per texel, row 0 first: x triangle (| DERMIS_TEXEL_GUTTER) or DERMIS_TEXEL_EMPTY, y packHalf2x16(b1, b2).
 layout(std430, binding = 5) readonly buffer TexelSurfaces { uvec2 texelSurfaces[]; };
 layout(rgba16f, binding = 6) writeonly uniform image2D lightTexture;
+layout(std430, binding = 7) readonly buffer Tiles {
+  uint tileCount;
+  uint tiles[];
+};
 
 void main() {
-  ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  uint index = dermisTileIndex();
+  ivec2 texel = dermisTileTexel(index, tileCount, index < tileCount ? tiles[index] : 0u);
   ivec2 size = imageSize(lightTexture);
-  if (any(greaterThanEqual(texel, size))) return;
+  if (texel.x < 0 || any(greaterThanEqual(texel, size))) return;
   uvec2 surface = texelSurfaces[texel.y * size.x + texel.x];
   if (surface.x == DERMIS_TEXEL_EMPTY) {
     imageStore(lightTexture, texel, vec4(0.0));

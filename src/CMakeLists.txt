@@ -27,12 +27,14 @@ add_library(dermis STATIC
   passes/texture_light_pass.cpp
   passes/texel_surface_map.cpp
   passes/texture_light_compute_pass.cpp
+  passes/texture_light_compute_frame_pass.cpp
   core/gpu_material.cpp
   passes/final_pass.cpp
   core/poisson_disc.cpp
   passes/dilation_pass.cpp
   passes/blur_pass.cpp
   passes/stretch_pass.cpp
+  passes/stretch_compute_pass.cpp
   passes/gaussian_blur_pass.cpp
   core/shadow_fit.cpp
   passes/shadow_pass.cpp)

@@ -62,6 +62,12 @@ struct RenderSettings {
   // version (docs/performance.md); both produce the same texels. The separable kernels are compute only.
   enum class BlurImplementation : uint8_t { Compute, Fragment };
   BlurImplementation blurImplementation = BlurImplementation::Compute;
+  // The texture-space lighting. Compute (the default) lights one thread a texel from a static texel ->
+  // surface map built once per light-texture size, only over the map's non-empty tiles, and extrapolates the
+  // gutter itself, so no dilation pass runs. Raster draws the mesh in UV space and dilates its charts by jump
+  // flooding; the plan also takes it where the device cannot run the compute form (FramePlan says why).
+  enum class TextureLightImplementation : uint8_t { Compute, Raster };
+  TextureLightImplementation textureLightImplementation = TextureLightImplementation::Compute;
   float forwardScatter = 0.0f;  // strength of the fresnel * V.L term; 0 switches it off
   // Without subsurface (blur off) the final pass lights each pixel itself and no light texture, dilation or
   // blur exists. false keeps the texture-space path (to compare the two, or to look at the light texture).

@@ -28,6 +28,9 @@ struct PassPlan {
   std::string variant;
   // Why it is left out, e.g. "no light casts shadows"; empty when it runs.
   std::string omittedBecause;
+  // The slot's implementations listed before the one that serves and passed over, each with why, e.g.
+  // "texture_light.compute: RenderSettings::textureLightImplementation is Raster".
+  std::vector<std::string> declined;
 };
 
 // A GPU resource the plan keeps alive for this frame.

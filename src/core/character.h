@@ -12,6 +12,7 @@
 #include "core/gpu_material.h"
 #include "core/light_texture_inputs.h"
 #include "core/resource_fitter.h"
+#include "passes/texel_surface_map.h"
 
 namespace dermis {
 
@@ -43,6 +44,18 @@ struct Character {
   // frees what they stop declaring and reallocates on a size change).
   uint32_t lightWidth = 0, lightHeight = 0;
   ResourceSet resources;
+
+  // The compute light's texel -> surface map (passes/texel_surface_map.h) of the refined mesh's UV layout,
+  // built on the CPU when a frame first needs it at a light-texture size and gutter band, and again only when
+  // the plan's size or band changes; `written` is the planned buffers it was last written into (new buffers
+  // from the fitter get it again). `zeroedLight` is the light texture whose unlisted tiles were cleared.
+  struct TexelMap {
+    uint32_t band = 0;
+    TexelSurfaceMap map;
+    TexelSurfaceMapBuffers written;
+  };
+  std::optional<TexelMap> texelMap;
+  rhi::TextureHandle zeroedLight;
 
   // Change detection: bumped by setJointMatrices and setTransform (the material cannot change after
   // addCharacter). skinnedPoseVersion is the pose the vertex buffer holds.

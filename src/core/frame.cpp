@@ -66,7 +66,9 @@ Status recordCharacter(FrameRecording& r, const PlannedCharacter& planned, const
   }
   if (!p.reusesLightTexture) {
     c.frameHadShadow = p.runs(PlannedPass::Shadow);
-    c.frameHadDilation = p.runs(PlannedPass::Dilation);
+    // The compute light dilates in place: its light texture is the dilated one.
+    c.frameHadDilation =
+        p.runs(PlannedPass::Dilation) || (planned.facts.dilatesInPlace && p.runs(PlannedPass::TextureLight));
     c.frameHadBlur = p.runs(PlannedPass::Blur);
     if (!p.final.directLighting) r.onCommit.push_back([&c, &planned] { c.lit = planned.facts.inputs; });
   }

@@ -9,6 +9,7 @@
 
 #include "core/key_light.h"
 #include "dermis/skeleton.h"
+#include "passes/texel_surface_map.h"
 
 namespace dermis {
 namespace {
@@ -126,6 +127,7 @@ LightTextureInputs lightTextureInputs(const FrameFacts& frame, const Character& 
     inputs.faceShadowFactor = settings.faceShadowFactor;
   }
   inputs.dilation = settings.dilation;
+  inputs.computeLight = frame.computeLight;
   inputs.blur = frame.blurs;
   if (frame.blurs) {
     inputs.blurFragment = frame.poissonFragment;
@@ -141,6 +143,19 @@ LightTextureInputs lightTextureInputs(const FrameFacts& frame, const Character& 
   return inputs;
 }
 
+// Compute unless the settings ask for raster or the device's groups cannot hold a tile (the texture-light
+// formats' storage writes are core in GL 4.5 and Vulkan, which the dilation and blur rely on already).
+void decideTextureLight(FrameFacts& f, const rhi::DeviceInfo& device) {
+  const uint32_t tileThreads = TexelSurfaceMap::kTile * TexelSurfaceMap::kTile;
+  if (f.settings.textureLightImplementation == RenderSettings::TextureLightImplementation::Raster)
+    f.computeLightDeclines = "texture_light.compute: RenderSettings::textureLightImplementation is Raster";
+  else if (device.maxComputeGroupSize < tileThreads)
+    f.computeLightDeclines = "texture_light.compute: the device's compute groups hold " +
+                             std::to_string(device.maxComputeGroupSize) + " threads, a tile needs " +
+                             std::to_string(tileThreads);
+  f.computeLight = f.computeLightDeclines.empty();
+}
+
 void decideReasons(FrameFacts& f) {
   f.noShadowReason = !f.settings.shadows ? "shadows off (RenderSettings::shadows)" : "no light casts shadows";
   f.noBlurReason = "blur off (RenderSettings::blur)";
@@ -153,10 +168,10 @@ void decideReasons(FrameFacts& f) {
 
 Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> lights,
                               const RenderSettings& settings, const FrameTarget& target,
-                              uint32_t maxTextureSize, ProfileCache& profiles) {
+                              const rhi::DeviceInfo& device, ProfileCache& profiles) {
   DERMIS_TRY(validateLights(lights));
   DERMIS_TRY(checkSettings(settings, profiles));
-  FrameFacts f{camera, lights, settings, target, maxTextureSize};
+  FrameFacts f{camera, lights, settings, target, device.maxTextureSize};
   f.output = settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
   DERMIS_TRY(checkTarget(target, settings, f.output));
   const int key = settings.shadows ? keyLightIndex(lights) : -1;
@@ -169,6 +184,7 @@ Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> light
                       settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
   if (f.blurs && f.kernel == BlurKernel::PoissonDisc)
     f.poissonRadiiMm = poissonDiscRadiiMm(settings.profile, settings.blurTaps);
+  decideTextureLight(f, device);
   decideReasons(f);
   return f;
 }
@@ -204,10 +220,12 @@ Result<CharacterFacts> characterFacts(const FrameFacts& frame, uint32_t id, cons
   if (frame.keyLight && !f.reusesLightTexture && !f.bounds) {
     DERMIS_ASSIGN_OR_RETURN(f.bounds, characterBounds(c));
   }
-  f.keepsDilated = !frame.direct && frame.settings.dilation;
+  const bool dilates = !frame.direct && frame.settings.dilation;
+  f.keepsDilated = dilates && !frame.computeLight;
+  f.dilatesInPlace = dilates && frame.computeLight;
   f.keepsBlurred = frame.blurs;
   // Without blur the band is the dilation's 2 texels (filtering and mip margin).
-  if (f.keepsDilated) f.dilationBandTexels = frame.blurs ? f.blur.bandTexels : 2;
+  if (dilates) f.dilationBandTexels = frame.blurs ? f.blur.bandTexels : 2;
   f.lighting.shadows = frame.keyLight != nullptr;
   f.lighting.forwardScatter = frame.scatter;
   f.lighting.blurSizeMap = !c.material.blurSizeIsOne && !frame.direct;

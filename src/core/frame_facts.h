@@ -27,7 +27,11 @@ struct FrameFacts {
   std::span<const Light> lights;
   const RenderSettings& settings;
   const FrameTarget& target;
-  uint32_t maxTextureSize = 0;      // the device's
+  uint32_t maxTextureSize = 0;  // the device's
+  // The texture-space lighting's implementation: TextureLightComputePass unless the settings ask for raster
+  // or the device cannot run it, which computeLightDeclines says.
+  bool computeLight = false;
+  std::string computeLightDeclines;
   const Light* keyLight = nullptr;  // shadows on and a light casts shadows: the first such (key_light.h)
   FinalPass::Output output = FinalPass::Output::LinearHdr;
   bool blurs = false;    // subsurface on: a valid profile scatters in every channel
@@ -56,7 +60,9 @@ struct CharacterFacts {
   std::optional<BoundingSphere> bounds;      // world space, current pose: for coverage or a shadow that runs
   bool reusesLightTexture = false;  // nothing the light texture depends on changed since the last frame
   bool relights = false;            // the texture-space chain runs this frame
-  bool keepsDilated = false, keepsBlurred = false;
+  // keepsDilated: a dilated copy of the light texture (the raster chain's); with the compute light the light
+  // texture itself is dilated (its gutter extrapolated over the band), which dilatesInPlace says.
+  bool keepsDilated = false, keepsBlurred = false, dilatesInPlace = false;
   uint32_t dilationBandTexels = 0;  // 0 without dilation
   BlurFacts blur;                   // when it blurs
   TextureLightPass::Features lighting;
@@ -68,10 +74,10 @@ struct CharacterProducts {
   TextureLightPass::Shadow shadow;  // set by the shadow pass when it runs
 };
 
-// Validates the arguments (lights, settings, target) and decides the frame's facts.
+// Validates the arguments (lights, settings, target) and decides the frame's facts on `device`.
 Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> lights,
                               const RenderSettings& settings, const FrameTarget& target,
-                              uint32_t maxTextureSize, ProfileCache& profiles);
+                              const rhi::DeviceInfo& device, ProfileCache& profiles);
 
 Result<CharacterFacts> characterFacts(const FrameFacts& frame, uint32_t id, const Character& c,
                                       ProfileCache& profiles);

@@ -1,6 +1,7 @@
 // The one list of the frame's passes, in recording order. A pass declares itself in its own file (a
-// FramePass: setup and execute) and is added here by one entry; alternatives for one slot (the blur kernels)
-// are listed together, and the plan takes the first that does not decline the frame.
+// FramePass: setup and execute) and is added here by one entry; alternatives for one slot (the texture-space
+// lighting in compute, then raster; the blur kernels) are listed together, and the plan takes the first that
+// does not decline the frame.
 #include "core/frame_graph.h"
 
 namespace dermis {
@@ -11,6 +12,7 @@ namespace dermis {
   X(Skinning)                  \
   X(Refine)                    \
   X(Shadow)                    \
+  X(TextureLightCompute)       \
   X(TextureLight)              \
   X(Dilation)                  \
   X(Stretch)                   \

@@ -8,18 +8,21 @@
 namespace dermis {
 namespace {
 
-// The list entry that serves `slot` this frame: the first that does not decline it.
-Result<FramePass*> implementationOf(const FramePassList& passes, PlannedPass slot, const FrameFacts& frame) {
-  std::string declined;
+// The list entry that serves `slot` this frame: the first that does not decline it; `declined` gets why each
+// before it did.
+Result<FramePass*> implementationOf(const FramePassList& passes, PlannedPass slot, const FrameFacts& frame,
+                                    std::vector<std::string>& declined) {
   for (const auto& pass : passes) {
     if (pass->slot() != slot) continue;
     std::optional<std::string> why = pass->declines(frame);
     if (!why) return pass.get();
-    declined += (declined.empty() ? "" : "; ") + *why;
+    declined.push_back(std::move(*why));
   }
+  std::string reasons;
+  for (const std::string& why : declined) reasons += (reasons.empty() ? "" : "; ") + why;
   return makeError(ErrorCode::Unsupported, MessageId::RendererSettings,
                    std::string("no implementation of the ") + plannedPassName(slot) +
-                       " pass serves this frame: " + declined);
+                       " pass serves this frame: " + reasons);
 }
 
 Status planCharacter(const FramePassList& passes, const FrameFacts& frame, PlannedCharacter& planned,
@@ -38,10 +41,12 @@ Status planCharacter(const FramePassList& passes, const FrameFacts& frame, Plann
   if (frame.blurs) p.blurFinestMmPerTexel = facts.blur.finestMmPerTexel;
   for (int i = 0; i < kPlannedPassCount; ++i) {
     const PlannedPass slot = PlannedPass(i);
-    DERMIS_ASSIGN_OR_RETURN(FramePass * pass, implementationOf(passes, slot, frame));
+    std::vector<std::string> declined;
+    DERMIS_ASSIGN_OR_RETURN(FramePass * pass, implementationOf(passes, slot, frame, declined));
     DERMIS_ASSIGN_OR_RETURN(PassSetup setup, pass->setup(frame, facts, p));
     PassPlan& entry = p.passes[i];
-    entry = {slot, setup.runs, setup.runs ? setup.variant : "", setup.runs ? "" : setup.omittedBecause};
+    entry = {slot, setup.runs, setup.runs ? setup.variant : "", setup.runs ? "" : setup.omittedBecause,
+             std::move(declined)};
     for (ResourceDecl& r : setup.resources) {
       p.resources.push_back(r.planned());
       planned.resources.push_back(std::move(r));
@@ -96,8 +101,8 @@ std::string shaderVariant(const char* shader, const std::vector<std::string>& de
 Result<PlannedFrame> Renderer::Impl::planFrame(const Camera& camera, std::span<const Light> lights,
                                                const RenderSettings& settings,
                                                const FrameTarget& target) const {
-  DERMIS_ASSIGN_OR_RETURN(FrameFacts facts, frameFacts(camera, lights, settings, target,
-                                                       device->info().maxTextureSize, profiles));
+  DERMIS_ASSIGN_OR_RETURN(FrameFacts facts,
+                          frameFacts(camera, lights, settings, target, device->info(), profiles));
   PlannedFrame frame{{}, std::move(facts), {}, {}};
   for (const auto& pass : passes) DERMIS_TRY(pass->declareShared(frame.facts, frame.sharedResources));
   for (const ResourceDecl& r : frame.sharedResources) frame.plan.sharedResources.push_back(r.planned());

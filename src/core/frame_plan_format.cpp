@@ -42,6 +42,7 @@ std::string describe(const FramePlan& plan) {
     for (const PassPlan& pass : c.passes) {
       out += std::string("    ") + (pass.runs ? "+ " : "- ") + plannedPassName(pass.pass);
       out += pass.runs ? " [" + pass.variant + "]\n" : ": " + pass.omittedBecause + "\n";
+      for (const std::string& why : pass.declined) out += "        not " + why + "\n";
     }
     if (!c.omittedFeatures.empty()) {
       out += "  compiled out:\n";

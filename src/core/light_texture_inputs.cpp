@@ -16,10 +16,10 @@ bool operator==(const LightTextureInputs& a, const LightTextureInputs& b) {
   return a.poseVersion == b.poseVersion && a.transformVersion == b.transformVersion &&
          a.shadows == b.shadows && a.shadowMapSize == b.shadowMapSize && a.shadowPcfTaps == b.shadowPcfTaps &&
          a.faceShadowFactor == b.faceShadowFactor && a.dilation == b.dilation && a.blur == b.blur &&
-         a.blurFragment == b.blurFragment && a.blurKernel == b.blurKernel && a.blurTaps == b.blurTaps &&
-         a.gaussianTaps == b.gaussianTaps && sameProfile(a.profile, b.profile) &&
-         a.forwardScatter == b.forwardScatter && a.cameraPosition == b.cameraPosition && a.width == b.width &&
-         a.height == b.height;
+         a.computeLight == b.computeLight && a.blurFragment == b.blurFragment &&
+         a.blurKernel == b.blurKernel && a.blurTaps == b.blurTaps && a.gaussianTaps == b.gaussianTaps &&
+         sameProfile(a.profile, b.profile) && a.forwardScatter == b.forwardScatter &&
+         a.cameraPosition == b.cameraPosition && a.width == b.width && a.height == b.height;
 }
 
 }  // namespace dermis

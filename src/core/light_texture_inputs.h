@@ -21,6 +21,7 @@ struct LightTextureInputs {
   uint32_t shadowMapSize = 0, shadowPcfTaps = 0;
   float faceShadowFactor = 0.0f;
   bool dilation = false, blur = false, blurFragment = false;
+  bool computeLight = false;  // lit by the compute implementation (its gutter extrapolated, not dilated)
   BlurKernel blurKernel = BlurKernel::PoissonDisc;
   uint32_t blurTaps = 0, gaussianTaps = 0;
   DiffusionProfile profile;

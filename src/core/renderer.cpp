@@ -152,7 +152,8 @@ Result<Renderer::DebugTexture> Renderer::debugTexture(CharacterId id, DebugView 
       return lightLike(".light");
     case DebugView::DilatedLight:
       if (!c->frameHadDilation) return missing("dilated light texture (dilation off)");
-      return lightLike(".dilated");
+      // The compute light's texture is dilated in place; the raster chain keeps a dilated copy.
+      return lightLike(c->resources.texture(c->name + ".dilated") ? ".dilated" : ".light");
     case DebugView::BlurredLight:
       if (!c->frameHadBlur) return missing("blurred light texture (blur off)");
       return lightLike(".blurred");

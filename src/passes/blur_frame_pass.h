@@ -38,15 +38,17 @@ inline bool blurLeftOut(const FrameFacts& frame, const CharacterFacts& facts, Pa
   return false;
 }
 
-// What a kernel reads and writes: the dilated light (the light when the frame does not dilate), the stretch
-// map dilated like it, and the blurred target.
+// What a kernel reads and writes: the dilated light (the light when the frame does not dilate, or when the
+// compute light dilated it in place), the stretch map dilated like it (the compute stretch map always is:
+// it follows the light's texel map), and the blurred target.
 struct BlurTextures {
   rhi::TextureHandle source, stretch, target;
 };
 inline BlurTextures blurTextures(const PassContext& context) {
   const bool dilated = context.facts.keepsDilated;
+  const bool stretchDilated = dilated || context.frame.computeLight;
   return {context.texture(dilated ? ".dilated" : ".light"),
-          context.texture(dilated ? ".stretch" : ".stretch_raw"), context.texture(".blurred")};
+          context.texture(stretchDilated ? ".stretch" : ".stretch_raw"), context.texture(".blurred")};
 }
 
 }  // namespace dermis

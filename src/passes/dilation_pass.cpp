@@ -134,8 +134,8 @@ void DilationPass::recordResolveFrom(rhi::CommandList& list, const Inputs& input
 
 namespace {
 
-// The frame's dilation of the light texture past its charts, by the band the blur needs (2 texels without
-// blur); its seeds stay for the stretch map's resolve.
+// The frame's dilation of the raster light texture past its charts, by the band the blur needs (2 texels
+// without blur); its seeds stay for the stretch map's resolve. The compute light needs none.
 class DilationFramePass final : public TypedFramePass<std::monostate> {
  public:
   explicit DilationFramePass(const DilationPass& pass) : pass_(pass) {}
@@ -150,6 +150,11 @@ class DilationFramePass final : public TypedFramePass<std::monostate> {
     }
     if (!frame.settings.dilation) {
       setup.omit("dilation off (RenderSettings::dilation)");
+      return okStatus();
+    }
+    if (facts.dilatesInPlace) {
+      setup.omit("the compute light texture is dilated already: its gutter is lit " +
+                 std::to_string(facts.dilationBandTexels) + " texels past the charts");
       return okStatus();
     }
     const std::string& name = facts.character->name;

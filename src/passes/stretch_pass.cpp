@@ -7,6 +7,7 @@
 
 #include "core/frame_graph.h"
 #include "passes/dilation_pass.h"
+#include "passes/stretch_compute_pass.h"
 
 namespace dermis {
 namespace {
@@ -98,41 +99,82 @@ double StretchPass::finestMmPerTexel(const RenderMesh& mesh, double mmPerUnit, u
 
 namespace {
 
-// The blur's stretch map, rasterised and dilated with the light's seeds; only when the pose, transform,
-// light-texture size or dilation band changed since it was last made.
-class StretchFramePass final : public TypedFramePass<uint32_t> {  // config: the band it is dilated by
+// What the stretch map's frame pass makes this frame: the band it is dilated by, and whether from the compute
+// light's texel map (already dilated) or rasterised and resolved with the dilation's seeds.
+struct StretchConfig {
+  uint32_t band = 0;
+  bool fromTexelMap = false;
+};
+
+// The blur's stretch map, from the compute light's texel map or rasterised and dilated with the light's
+// seeds; only when the pose, transform, light-texture size or dilation band changed since it was last made.
+class StretchFramePass final : public TypedFramePass<StretchConfig> {
  public:
-  StretchFramePass(StretchPass pass, const DilationPass& dilation)
-      : pass_(std::move(pass)), dilation_(dilation) {}
+  StretchFramePass(StretchPass pass, StretchComputePass compute, const DilationPass& dilation)
+      : pass_(std::move(pass)), compute_(std::move(compute)), dilation_(dilation) {}
   PlannedPass slot() const override { return PlannedPass::Stretch; }
 
  protected:
   Status declare(const FrameFacts& frame, const CharacterFacts& facts, CharacterPlan&, PassSetup& setup,
-                 uint32_t& band) const override {
+                 StretchConfig& config) const override {
     if (!frame.blurs) {
       setup.omit(frame.noBlurReason);
       return okStatus();
     }
     const Character& c = *facts.character;
     const uint32_t w = facts.lightWidth, h = facts.lightHeight;
-    setup.resources = {textureResource(c.name + ".stretch_raw", StretchPass::kFormat,
-                                       rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled, w, h),
-                       textureResource(c.name + ".stretch", StretchPass::kFormat,
-                                       rhi::TextureUsage::Storage | rhi::TextureUsage::Sampled, w, h)};
-    band = frame.settings.dilation ? facts.blur.bandTexels : 0;
-    const bool held = c.resources.holds(setup.resources[0]) && c.resources.holds(setup.resources[1]);
+    config = {frame.settings.dilation ? facts.blur.bandTexels : 0, frame.computeLight};
+    if (!config.fromTexelMap)
+      setup.resources.push_back(textureResource(c.name + ".stretch_raw", StretchPass::kFormat,
+                                                rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled,
+                                                w, h));
+    setup.resources.push_back(textureResource(c.name + ".stretch", StretchPass::kFormat,
+                                              rhi::TextureUsage::Storage | rhi::TextureUsage::Sampled, w, h));
+    bool held = true;
+    for (const ResourceDecl& r : setup.resources) held = held && c.resources.holds(r);
     if (!facts.relights)
       setup.omit(frame.reuseReason);
-    else if (held && !c.stretchStale && c.stretchBand == band)
+    else if (held && !c.stretchStale && c.stretchBand == config.band)
       setup.omit("stretch map unchanged: pose, transform, size and band as when it was made");
+    else if (config.fromTexelMap)
+      setup.run("stretch.compute", {"stretch.comp"});
     else if (frame.settings.dilation)
       setup.run("stretch+dilate_resolve", {"stretch.vert", "stretch.frag", "dilate_resolve.comp"});
     else
       setup.run("stretch", {"stretch.vert", "stretch.frag"});
     return okStatus();
   }
-  Status run(PassContext& context, const uint32_t& band) override {
+  Status run(PassContext& context, const StretchConfig& config) override {
     Character& c = context.character;
+    if (config.fromTexelMap)
+      DERMIS_TRY(recordFromTexelMap(context));
+    else
+      recordRaster(context, config.band);
+    const uint32_t band = config.band;
+    context.onCommit.push_back([&c, band] {
+      c.stretchStale = false;
+      c.stretchBand = band;
+    });
+    return okStatus();
+  }
+
+ private:
+  // The light pass wrote the map this frame (both run only when the character is re-lit).
+  Status recordFromTexelMap(PassContext& context) const {
+    const Character& c = context.character;
+    if (!c.texelMap)
+      return makeError(ErrorCode::InvalidArgument, MessageId::RendererResource,
+                       "stretch map of '" + c.name + "': no texel map was built");
+    const TexelSurfaceMapBuffers map{context.buffer(".texel_map"), context.buffer(".texel_map.triangles"),
+                                     context.buffer(".texel_map.tiles"),
+                                     uint32_t(c.texelMap->map.tiles.size())};
+    compute_.record(context.list,
+                    {&c.geometry.mesh(), c.modelToWorld, c.millimetresPerUnit, map,
+                     context.texture(".stretch"), context.facts.lightWidth, context.facts.lightHeight});
+    return okStatus();
+  }
+  void recordRaster(PassContext& context, uint32_t band) const {
+    const Character& c = context.character;
     const uint32_t w = context.facts.lightWidth, h = context.facts.lightHeight;
     pass_.record(context.list, {&c.geometry.mesh(), c.modelToWorld, c.millimetresPerUnit,
                                 context.texture(".stretch_raw"), w, h});
@@ -142,15 +184,10 @@ class StretchFramePass final : public TypedFramePass<uint32_t> {  // config: the
       dilation_.recordResolve(context.list,
                               {context.texture(".stretch_raw"), context.texture(".stretch"),
                                context.buffer(".seeds.ping"), context.buffer(".seeds.pong"), w, h, band});
-    context.onCommit.push_back([&c, band] {
-      c.stretchStale = false;
-      c.stretchBand = band;
-    });
-    return okStatus();
   }
 
- private:
   StretchPass pass_;
+  StretchComputePass compute_;
   const DilationPass& dilation_;
 };
 
@@ -158,7 +195,8 @@ class StretchFramePass final : public TypedFramePass<uint32_t> {  // config: the
 
 Result<std::unique_ptr<FramePass>> makeStretchFramePass(const FramePassDeps& deps) {
   DERMIS_ASSIGN_OR_RETURN(StretchPass pass, StretchPass::create(deps.device, deps.shaders));
-  return std::unique_ptr<FramePass>(new StretchFramePass(std::move(pass), deps.dilation));
+  DERMIS_ASSIGN_OR_RETURN(StretchComputePass compute, StretchComputePass::create(deps.device, deps.shaders));
+  return std::unique_ptr<FramePass>(new StretchFramePass(std::move(pass), std::move(compute), deps.dilation));
 }
 
 }  // namespace dermis

@@ -156,6 +156,22 @@ void fillGutter(TexelSurfaceMap& map, std::span<const glm::vec2> uvs, std::span<
   }
 }
 
+// The tiles that hold a covered or gutter texel, row-major.
+std::vector<uint32_t> nonEmptyTiles(const TexelSurfaceMap& map) {
+  const uint32_t tile = TexelSurfaceMap::kTile;
+  std::vector<uint32_t> tiles;
+  for (uint32_t ty = 0; ty < map.tilesY(); ++ty) {
+    for (uint32_t tx = 0; tx < map.tilesX(); ++tx) {
+      bool filled = false;
+      for (uint32_t y = ty * tile; y < std::min(map.height, (ty + 1) * tile) && !filled; ++y)
+        for (uint32_t x = tx * tile; x < std::min(map.width, (tx + 1) * tile) && !filled; ++x)
+          filled = map.texels[size_t(y) * map.width + x].triangle != TexelSurfaceMap::kEmpty;
+      if (filled) tiles.push_back(tx | ty << 16);
+    }
+  }
+  return tiles;
+}
+
 Status validate(std::span<const glm::vec2> uvs, std::span<const uint32_t> indices, uint32_t width,
                 uint32_t height) {
   if (width == 0 || height == 0 || width > TexelSurfaceMap::kMaxSide || height > TexelSurfaceMap::kMaxSide)
@@ -208,28 +224,55 @@ Result<TexelSurfaceMap> buildTexelSurfaceMap(std::span<const glm::vec2> uvs,
   for (uint32_t t = 0; t < triangles; ++t)
     rasterise(texelTriangle(uvs, &indices[size_t(t) * 3], width, height), t, map);
   fillGutter(map, uvs, indices, std::min(gutterBandTexels, std::max(width, height)));
+  map.tiles = nonEmptyTiles(map);
   return map;
+}
+
+void dispatchTiles(rhi::CommandList& list, uint32_t tileCount) {
+  if (tileCount == 0) return;
+  list.dispatch(std::min(tileCount, kTileGroupsPerRow),
+                (tileCount + kTileGroupsPerRow - 1) / kTileGroupsPerRow);
+}
+
+std::vector<uint32_t> everyTile(const TexelSurfaceMap& map) {
+  std::vector<uint32_t> tiles;
+  for (uint32_t ty = 0; ty < map.tilesY(); ++ty)
+    for (uint32_t tx = 0; tx < map.tilesX(); ++tx) tiles.push_back(tx | ty << 16);
+  return tiles;
+}
+
+Status writeTexelSurfaceMap(rhi::Device& device, const TexelSurfaceMap& map,
+                            std::span<const uint32_t> indices, std::span<const uint32_t> tiles,
+                            const TexelSurfaceMapBuffers& buffers) {
+  DERMIS_TRY(device.writeBuffer(buffers.texels, 0, std::as_bytes(std::span(map.texels))));
+  DERMIS_TRY(device.writeBuffer(buffers.triangles, 0, std::as_bytes(indices)));
+  std::vector<uint32_t> counted(1 + tiles.size(), uint32_t(tiles.size()));
+  std::copy(tiles.begin(), tiles.end(), counted.begin() + 1);
+  DERMIS_TRY(device.writeBuffer(buffers.tiles, 0, std::as_bytes(std::span(counted))));
+  return okStatus();
 }
 
 Result<GpuTexelSurfaceMap> GpuTexelSurfaceMap::upload(rhi::Device& device, const TexelSurfaceMap& map,
                                                       std::span<const uint32_t> indices,
-                                                      const std::string& name) {
+                                                      const std::string& name, Tiles tiles) {
   if (indices.empty() || map.texels.size() != size_t(map.width) * map.height || map.texels.empty())
     return makeError(ErrorCode::InvalidArgument, MessageId::MeshEmpty,
                      "texel surface map '" + name + "': no texels or no triangles");
   GpuTexelSurfaceMap out;
   out.width = map.width;
   out.height = map.height;
+  const std::vector<uint32_t> listed = tiles == Tiles::Every ? everyTile(map) : map.tiles;
+  out.tileCount = uint32_t(listed.size());
+  auto storage = [&](uint64_t bytes, const std::string& suffix) {
+    return rhi::own(device, device.createBuffer({bytes, rhi::BufferUsage::Storage, name + suffix}));
+  };
+  DERMIS_ASSIGN_OR_RETURN(out.texels,
+                          storage(TexelSurfaceMap::texelBytes(map.width, map.height), ".texel_surface_map"));
+  DERMIS_ASSIGN_OR_RETURN(out.triangles,
+                          storage(indices.size() * sizeof(uint32_t), ".texel_surface_map.triangles"));
   DERMIS_ASSIGN_OR_RETURN(
-      out.texels,
-      rhi::own(device, device.createBuffer({map.texels.size() * sizeof(TexelSurfaceMap::Texel),
-                                            rhi::BufferUsage::Storage, name + ".texel_surface_map"},
-                                           std::as_bytes(std::span(map.texels)))));
-  DERMIS_ASSIGN_OR_RETURN(
-      out.triangles,
-      rhi::own(device, device.createBuffer({indices.size() * sizeof(uint32_t), rhi::BufferUsage::Storage,
-                                            name + ".texel_surface_map.triangles"},
-                                           std::as_bytes(indices))));
+      out.tiles, storage(TexelSurfaceMap::tileListBytes(map.width, map.height), ".texel_surface_map.tiles"));
+  DERMIS_TRY(writeTexelSurfaceMap(device, map, indices, listed, out.buffers()));
   return out;
 }
 

@@ -23,6 +23,12 @@
 // kEmpty; y packs barycentrics (b1, b2) of the triangle's second and third vertices as two IEEE halves
 // (packHalf2x16; b0 = 1 - b1 - b2). Halves keep extrapolated gutter values and 11 significant bits, a
 // position error of 1/2048 of a triangle's extent, against 12 bytes a texel for float barycentrics.
+//
+// Tiles: the kTile x kTile blocks of the map (the compute passes' group size) that hold a covered or gutter
+// texel, in row-major order, each packed as tile x | tile y << 16. The passes dispatch one group per listed
+// tile, so blocks of the layout that hold neither (most of a UV atlas's empty space) cost nothing. On the GPU
+// the list follows its length: uint count, then count tiles (a dispatch grid of whole rows of groups may
+// hold a few groups past the list, which read the count and return).
 #pragma once
 
 #include <cstdint>
@@ -42,6 +48,7 @@ struct TexelSurfaceMap {
   static constexpr uint32_t kGutterBit = 0x80000000u;
   static constexpr uint32_t kMaxTriangles = kGutterBit - 1;  // triangle indices must stay below kGutterBit
   static constexpr uint32_t kMaxSide = 16384;
+  static constexpr uint32_t kTile = 8;  // local_size_x and _y of the passes that read the map
 
   struct Texel {
     uint32_t triangle = kEmpty;  // index, | kGutterBit for gutter texels; kEmpty
@@ -57,9 +64,19 @@ struct TexelSurfaceMap {
   };
 
   uint32_t width = 0, height = 0;
-  std::vector<Texel> texels;  // width * height, row 0 first
+  std::vector<Texel> texels;    // width * height, row 0 first
+  std::vector<uint32_t> tiles;  // the non-empty tiles, x | y << 16, row-major
 
   Surface decode(uint32_t x, uint32_t y) const;
+  uint32_t tilesX() const { return (width + kTile - 1) / kTile; }
+  uint32_t tilesY() const { return (height + kTile - 1) / kTile; }
+  // Bytes of the GPU buffers for a map of that size (tileListBytes: every tile listed, the most a map holds).
+  static uint64_t texelBytes(uint32_t width, uint32_t height) {
+    return uint64_t(width) * height * sizeof(Texel);
+  }
+  static uint64_t tileListBytes(uint32_t width, uint32_t height) {
+    return (1 + uint64_t((width + kTile - 1) / kTile) * ((height + kTile - 1) / kTile)) * sizeof(uint32_t);
+  }
 };
 
 // Builds the map of the triangles `indices` (three a triangle) over `uvs`. Errors: a size of 0 or above
@@ -70,14 +87,43 @@ Result<TexelSurfaceMap> buildTexelSurfaceMap(std::span<const glm::vec2> uvs,
                                              std::span<const uint32_t> indices, uint32_t width,
                                              uint32_t height, uint32_t gutterBandTexels);
 
-// The map on the GPU, with the triangles' vertex indices it refers to (both Storage buffers, read-only).
-struct GpuTexelSurfaceMap {
-  rhi::OwnedBuffer texels;     // TexelSurfaceMap::Texel per texel
-  rhi::OwnedBuffer triangles;  // three uint32 vertex indices a triangle
-  uint32_t width = 0, height = 0;
+// What the compute passes bind of a map on the GPU (Storage buffers, read-only), wherever they live.
+struct TexelSurfaceMapBuffers {
+  rhi::BufferHandle texels;     // TexelSurfaceMap::Texel per texel
+  rhi::BufferHandle triangles;  // three uint32 vertex indices a triangle
+  rhi::BufferHandle tiles;      // the tile count, then TexelSurfaceMap::tiles
+  uint32_t tileCount = 0;
+};
 
+// One group per listed tile, as texel_tiles.glsl counts them: rows of up to kGroupsPerRow groups (a grid's
+// side is limited, the list may hold 2^22 tiles). dispatchTiles records it, nothing for an empty list.
+inline constexpr uint32_t kTileGroupsPerRow = 256;
+void dispatchTiles(rhi::CommandList& list, uint32_t tileCount);
+
+// Writes `map`, the triangles' `indices` and the counted tile list into buffers of at least texelBytes,
+// indices.size() * 4 and tileListBytes (device.writeBuffer: in queue order after earlier work).
+// `tiles` is the list to write: map.tiles, or everyTile(map) to light every texel (a reference to compare
+// the skipping against).
+Status writeTexelSurfaceMap(rhi::Device& device, const TexelSurfaceMap& map,
+                            std::span<const uint32_t> indices, std::span<const uint32_t> tiles,
+                            const TexelSurfaceMapBuffers& buffers);
+std::vector<uint32_t> everyTile(const TexelSurfaceMap& map);
+
+// The map on the GPU in buffers of its own, with the triangles' vertex indices it refers to.
+struct GpuTexelSurfaceMap {
+  rhi::OwnedBuffer texels;
+  rhi::OwnedBuffer triangles;
+  rhi::OwnedBuffer tiles;
+  uint32_t width = 0, height = 0;
+  uint32_t tileCount = 0;
+
+  // Lists map.tiles, or every tile with Tiles::Every. Errors: no texels or no triangles (MeshEmpty), and
+  // the device's.
+  enum class Tiles : uint8_t { NonEmpty, Every };
   static Result<GpuTexelSurfaceMap> upload(rhi::Device& device, const TexelSurfaceMap& map,
-                                           std::span<const uint32_t> indices, const std::string& name);
+                                           std::span<const uint32_t> indices, const std::string& name,
+                                           Tiles tiles = Tiles::NonEmpty);
+  TexelSurfaceMapBuffers buffers() const { return {texels.get(), triangles.get(), tiles.get(), tileCount}; }
 };
 
 }  // namespace dermis

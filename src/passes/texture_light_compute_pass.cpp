@@ -15,9 +15,9 @@ enum Binding : uint32_t {
   kVertices = 3,
   kTriangles = 4,
   kTexelSurfaces = 5,
-  kLightTexture = 6
+  kLightTexture = 6,
+  kTiles = 7
 };
-constexpr uint32_t kTile = 8;  // local_size_x and _y of texture_light.comp
 
 }  // namespace
 
@@ -44,11 +44,10 @@ Status TextureLightComputePass::prepare(rhi::Device& device, ShaderCache& shader
   rhi::OwnedPipeline& slot = pipelines_[features.index()];
   if (slot) return okStatus();
   using rhi::BindingType;
-  std::vector<rhi::BindingSlot> bindings = {{kParams, BindingType::UniformBuffer},
-                                            {kVertices, BindingType::StorageBuffer},
-                                            {kTriangles, BindingType::StorageBuffer},
-                                            {kTexelSurfaces, BindingType::StorageBuffer},
-                                            {kLightTexture, BindingType::StorageTexture}};
+  std::vector<rhi::BindingSlot> bindings = {
+      {kParams, BindingType::UniformBuffer},        {kVertices, BindingType::StorageBuffer},
+      {kTriangles, BindingType::StorageBuffer},     {kTexelSurfaces, BindingType::StorageBuffer},
+      {kLightTexture, BindingType::StorageTexture}, {kTiles, BindingType::StorageBuffer}};
   if (features.shadows) bindings.push_back({kShadowMap, BindingType::SampledTexture});
   if (features.blurSizeMap) bindings.push_back({kBlurSizeMap, BindingType::SampledTexture});
   DERMIS_ASSIGN_OR_RETURN(slot,
@@ -62,23 +61,25 @@ void TextureLightComputePass::record(rhi::CommandList& list, const Inputs& input
   const Features features = TextureLightPass::featuresOf(light);
   rhi::ScopedDebugLabel label(list, variantName(features));
   list.transition(light.mesh->vertices.get(), rhi::ResourceState::ShaderRead);
-  list.transition(inputs.map->triangles.get(), rhi::ResourceState::ShaderRead);
-  list.transition(inputs.map->texels.get(), rhi::ResourceState::ShaderRead);
+  list.transition(inputs.map.triangles, rhi::ResourceState::ShaderRead);
+  list.transition(inputs.map.texels, rhi::ResourceState::ShaderRead);
+  list.transition(inputs.map.tiles, rhi::ResourceState::ShaderRead);
   if (features.shadows) list.transition(light.shadow.map, rhi::ResourceState::ShaderRead);
   if (features.blurSizeMap) list.transition(light.blurSizeMap, rhi::ResourceState::ShaderRead);
   list.transition(light.target, rhi::ResourceState::ShaderWrite);
   list.bindPipeline(pipelines_[features.index()].get());  // null when not prepared: the list reports it
   list.pushUniforms(kParams, TextureLightPass::uniformsOf(light));
   list.bindStorageBuffer(kVertices, light.mesh->vertices.get());
-  list.bindStorageBuffer(kTriangles, inputs.map->triangles.get());
-  list.bindStorageBuffer(kTexelSurfaces, inputs.map->texels.get());
+  list.bindStorageBuffer(kTriangles, inputs.map.triangles);
+  list.bindStorageBuffer(kTexelSurfaces, inputs.map.texels);
+  list.bindStorageBuffer(kTiles, inputs.map.tiles);
   list.bindStorageTexture(kLightTexture, light.target);
   if (features.shadows) list.bindTexture(kShadowMap, light.shadow.map, shadowSampler_.get());
   if (features.blurSizeMap)
     list.bindTexture(
         kBlurSizeMap, light.blurSizeMap,
         light.blurSizeFilter == rhi::Filter::Nearest ? blurSizeNearest_.get() : blurSizeLinear_.get());
-  list.dispatch((light.width + kTile - 1) / kTile, (light.height + kTile - 1) / kTile);
+  dispatchTiles(list, inputs.map.tileCount);
   list.transition(light.target, rhi::ResourceState::ShaderRead);
 }
 

@@ -4,10 +4,11 @@
 // posed vertices and lights the point, so only arithmetic a texel is paid: no helper lanes, no quad overdraw
 // on thin UV triangles.
 //
-// Output, every texel written: covered texels as TextureLightPass writes them (up to the map's coverage rule
-// and its half-float barycentrics); gutter texels (within the map's band) lit at the surface extrapolated
-// past their chart, alpha the blur size read inside their triangle, so the result needs no dilation; empty
-// texels (0, 0, 0, 0).
+// Output, every texel of a listed tile (TexelSurfaceMap::tiles) written, the other tiles not touched (the
+// caller zeroes them once, so alpha 0 keeps marking empty texels): covered texels as TextureLightPass writes
+// them (up to the map's coverage rule and its half-float barycentrics); gutter texels (within the map's band)
+// lit at the surface extrapolated past their chart, alpha the blur size read inside their triangle, so the
+// result needs no dilation; empty texels (0, 0, 0, 0).
 #pragma once
 
 #include <array>
@@ -30,7 +31,7 @@ class TextureLightComputePass {
     // its indices); `target` needs Storage usage (RenderTarget is not needed); width x height must be the
     // map's size (the shader indexes the map by the target's size, so the caller keeps them equal).
     TextureLightPass::Inputs light;
-    const GpuTexelSurfaceMap* map = nullptr;  // built from the mesh's UVs and indices
+    TexelSurfaceMapBuffers map;  // built from the mesh's UVs and indices
   };
 
   // "dermis.texture_light_compute+shadows+pcf8": the variant's pipeline and debug-label name.
@@ -40,8 +41,9 @@ class TextureLightComputePass {
   Status prepare(rhi::Device& device, ShaderCache& shaders, Features features);
   bool isPrepared(Features features) const { return bool(pipelines_[features.index()]); }
 
-  // Writes every texel of `target` and leaves it in ShaderRead (the shadow and blur-size maps too). An
-  // unprepared variant records a null pipeline bind, failing the list as TextureLightPass does.
+  // Writes every texel of the map's listed tiles into `target` and leaves it in ShaderRead (the shadow and
+  // blur-size maps too). An unprepared variant records a null pipeline bind, failing the list as
+  // TextureLightPass does.
   void record(rhi::CommandList& list, const Inputs& inputs) const;
 
  private:

@@ -193,10 +193,12 @@ void TextureLightPass::record(rhi::CommandList& list, const Inputs& inputs) cons
 }
 
 ResourceDecl lightTextureResource(const Character& c, uint32_t width, uint32_t height) {
-  return textureResource(
-      c.name + ".light", TextureLightPass::kLightFormat,
-      rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc, width,
-      height);
+  // Storage for the compute implementation, RenderTarget for the raster one (and the compute one's clear):
+  // one declaration for both, so switching them reallocates nothing.
+  return textureResource(c.name + ".light", TextureLightPass::kLightFormat,
+                         rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Storage |
+                             rhi::TextureUsage::Sampled | rhi::TextureUsage::CopySrc,
+                         width, height);
 }
 
 namespace {

@@ -58,6 +58,14 @@ std::vector<Light> shadowlessLights() {
   return lights;
 }
 
+// The raster chain (texture-space lighting drawn in UV space, then dilated), whose passes these tests list;
+// the compute chain's plan is tested in compute_chain_plan_mock_test.cpp.
+RenderSettings rasterChain() {
+  RenderSettings settings;
+  settings.textureLightImplementation = RenderSettings::TextureLightImplementation::Raster;
+  return settings;
+}
+
 struct PlanOnMock : ::testing::Test {
   void SetUp() override {
     device = createMockDevice();
@@ -139,7 +147,7 @@ struct PlanOnMock : ::testing::Test {
   rhi::OwnedTexture color, depth;
   Camera camera;
   std::vector<Light> lights;
-  RenderSettings settings;
+  RenderSettings settings = rasterChain();
 };
 
 using Passes = std::vector<std::string>;
@@ -240,7 +248,7 @@ TEST_F(PlanOnMock, SubsurfaceOffLightsInTheFinalPassWithNoLightTextureDilationOr
   const CharacterId id = add(headDesc("head"));
   ASSERT_EQ(record().passes, kFirstFrame);
   {
-    settings = RenderSettings{};
+    settings = rasterChain();
     settings.blur = false;
     const Recorded frame = record();
     // The shadow map stays: the final pass tests against it.
@@ -260,7 +268,7 @@ TEST_F(PlanOnMock, SubsurfaceOffLightsInTheFinalPassWithNoLightTextureDilationOr
     EXPECT_FALSE(renderer->debugTexture(id, DebugView::LightTexture).ok());
   }
   // Subsurface back on: the textures come back at their size, the stretch map with them.
-  settings = RenderSettings{};
+  settings = rasterChain();
   const Recorded frame = record();
   EXPECT_EQ(frame.passes, kFirstFrame);
   EXPECT_EQ(liveTextures("head.light").size(), 1u);

@@ -17,6 +17,14 @@ namespace {
 
 using rhi::mock::BeginDebugLabelCall;
 
+// The raster chain (texture-space lighting drawn in UV space, then dilated), whose passes these tests list;
+// the compute chain's stream is tested in compute_chain_plan_mock_test.cpp.
+RenderSettings rasterChain() {
+  RenderSettings settings;
+  settings.textureLightImplementation = RenderSettings::TextureLightImplementation::Raster;
+  return settings;
+}
+
 struct FrameOnMock : ::testing::Test {
   void SetUp() override {
     device = rhi::mock::createMockDevice();
@@ -77,10 +85,10 @@ TEST_F(FrameOnMock, FullFrameRecordsEveryPassInOrderWithoutFaults) {
   const std::vector<std::string> first{"dermis.shadow",  "dermis.texture_light",    "dermis.dilation",
                                        "dermis.stretch", "dermis.dilation.resolve", "dermis.blur",
                                        "dermis.final"};
-  EXPECT_EQ(recordFrame(RenderSettings{}), first);
+  EXPECT_EQ(recordFrame(rasterChain()), first);
   const std::vector<std::string> expected{"dermis.shadow", "dermis.texture_light", "dermis.dilation",
                                           "dermis.blur", "dermis.final"};
-  RenderSettings relit;
+  RenderSettings relit = rasterChain();
   relit.reuseUnchangedLighting = false;
   EXPECT_EQ(recordFrame(relit), expected);
   EXPECT_TRUE(renderer->debugTexture(character, DebugView::ShadowMap).ok());
@@ -89,7 +97,7 @@ TEST_F(FrameOnMock, FullFrameRecordsEveryPassInOrderWithoutFaults) {
 // Every kernel records without faults; the separable ones as the Gaussian chain. The stretch map is made
 // again only when the transform or the dilation band changes.
 TEST_F(FrameOnMock, EveryBlurKernelRecordsAndTheStretchMapIsRemadeOnlyWhenStale) {
-  RenderSettings settings;
+  RenderSettings settings = rasterChain();
   settings.shadows = false;
   ASSERT_FALSE(recordFrame(settings).empty());
   auto count = [](const std::vector<std::string>& labels, const char* label) {
@@ -134,9 +142,9 @@ TEST_F(FrameOnMock, MillimetresPerUnitIsValidated) {
 }
 
 TEST_F(FrameOnMock, SwitchedOffFeaturesAreNotRecordedAndTheShadowMapIsFreed) {
-  ASSERT_FALSE(recordFrame(RenderSettings{}).empty());
+  ASSERT_FALSE(recordFrame(rasterChain()).empty());
   const uint64_t withShadows = device->liveTextureBytes();
-  RenderSettings settings;
+  RenderSettings settings = rasterChain();
   settings.shadows = false;
   settings.dilation = false;
   settings.blur = false;

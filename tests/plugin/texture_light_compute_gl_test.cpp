@@ -29,6 +29,10 @@ TEST_F(ComputeLightGl, GutterTexelsLightTheExtrapolatedSurface) {
   harness->expectGutterLightsTheExtrapolatedSurface();
 }
 
+TEST_F(ComputeLightGl, EmptyTilesAreNotDispatched) {
+  harness->expectEmptyTilesAreUntouched();
+}
+
 TEST_F(ComputeLightGl, AnUnpreparedVariantFailsTheList) {
   harness->expectAnUnpreparedVariantFailsTheList();
 }

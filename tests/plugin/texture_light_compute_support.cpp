@@ -84,7 +84,9 @@ void ComputeLightHarness::setUp(rhi::Device& device) {
   auto built = buildTexelSurfaceMap(mesh_.uvs, mesh_.indices, kWidth, kHeight, kBand);
   ASSERT_TRUE(built.ok()) << built.error().describe();
   map_ = std::move(built.value());
-  auto gpuMapped = GpuTexelSurfaceMap::upload(*device_, map_, mesh_.indices, "head");
+  // Every tile listed, so the pass writes every texel the raster pass does.
+  auto gpuMapped =
+      GpuTexelSurfaceMap::upload(*device_, map_, mesh_.indices, "head", GpuTexelSurfaceMap::Tiles::Every);
   ASSERT_TRUE(gpuMapped.ok()) << gpuMapped.error().describe();
   gpuMap_ = std::move(gpuMapped.value());
 
@@ -153,7 +155,8 @@ TextureLightPass::Inputs ComputeLightHarness::inputsFor(const ComputeLightScene&
 
 // Records the shadow pass when the scene has one, then the raster or the compute pass into its poisoned
 // target, and reads it back.
-TexturePixels ComputeLightHarness::run(TextureLightPass::Inputs inputs, bool compute) {
+TexturePixels ComputeLightHarness::run(TextureLightPass::Inputs inputs, bool compute,
+                                       const GpuTexelSurfaceMap* map) {
   inputs.target = compute ? computeTarget_.get() : rasterTarget_.get();
   poisonTexture(*device_, inputs.target, kPoison);
   const TextureLightPass::Features features = TextureLightPass::featuresOf(inputs);
@@ -167,7 +170,7 @@ TexturePixels ComputeLightHarness::run(TextureLightPass::Inputs inputs, bool com
                         {&gpuMesh_, inputs.modelToWorld, inputs.shadow.projection.viewProjection(),
                          inputs.shadow.map, inputs.shadow.size});
   if (compute)
-    computePass_->record(*list.value(), {inputs, &gpuMap_});
+    computePass_->record(*list.value(), {inputs, (map ? *map : gpuMap_).buffers()});
   else
     rasterPass_->record(*list.value(), inputs);
   auto submitted = device_->submit(*list.value());
@@ -272,6 +275,37 @@ void ComputeLightHarness::expectGutterLightsTheExtrapolatedSurface() {
   EXPECT_GT(nonZeroRing, gutter / 2) << "the gutter should carry light, not the clear's black";
 }
 
+void ComputeLightHarness::expectEmptyTilesAreUntouched() {
+  auto listed = GpuTexelSurfaceMap::upload(*device_, map_, mesh_.indices, "head.listed");
+  ASSERT_TRUE(listed.ok()) << listed.error().describe();
+  const TextureLightPass::Inputs inputs = inputsFor(kComputeLightScenes[2]);
+  const TexturePixels every = run(inputs, true), skipping = run(inputs, true, &listed.value());
+  ASSERT_EQ(every.values.size(), size_t(kWidth) * kHeight * 4);
+  ASSERT_EQ(skipping.values.size(), every.values.size());
+  std::vector<bool> isListed(size_t(map_.tilesX()) * map_.tilesY(), false);
+  for (uint32_t tile : map_.tiles) isListed[(tile >> 16) * map_.tilesX() + (tile & 0xFFFF)] = true;
+  size_t untouched = 0, poisonLost = 0, differing = 0, listedCovered = 0;
+  for (uint32_t y = 0; y < kHeight; ++y) {
+    for (uint32_t x = 0; x < kWidth; ++x) {
+      const size_t i = (size_t(y) * kWidth + x) * 4;
+      const bool inList = isListed[(y / TexelSurfaceMap::kTile) * map_.tilesX() + x / TexelSurfaceMap::kTile];
+      if (!inList) EXPECT_EQ(map_.decode(x, y).kind, TexelSurfaceMap::Kind::Empty) << x << ", " << y;
+      for (int k = 0; k < 4; ++k) {
+        if (!inList) poisonLost += skipping.values[i + k] != kPoison;
+        if (inList) differing += skipping.values[i + k] != every.values[i + k];
+      }
+      untouched += !inList;
+      listedCovered += inList && map_.decode(x, y).kind == TexelSurfaceMap::Kind::Covered;
+    }
+  }
+  std::printf("  %zu of %u tiles listed; %zu texels in unlisted tiles\n", map_.tiles.size(),
+              map_.tilesX() * map_.tilesY(), untouched);
+  EXPECT_GT(untouched, 0u) << "the layout should leave some tiles empty";
+  EXPECT_EQ(poisonLost, 0u) << "texels of unlisted tiles were written";
+  EXPECT_EQ(differing, 0u) << "listed tiles differ from lighting every tile";
+  EXPECT_GT(listedCovered, size_t(kWidth) * kHeight / 3);
+}
+
 void ComputeLightHarness::expectAnUnpreparedVariantFailsTheList() {
   TextureLightPass::Inputs inputs = inputsFor({"scatter", false, 1, 0.5f});
   inputs.target = computeTarget_.get();
@@ -279,7 +313,7 @@ void ComputeLightHarness::expectAnUnpreparedVariantFailsTheList() {
   EXPECT_TRUE(computePass_->isPrepared({}));
   auto list = device_->createCommandList();
   ASSERT_TRUE(list.ok());
-  computePass_->record(*list.value(), {inputs, &gpuMap_});
+  computePass_->record(*list.value(), {inputs, gpuMap_.buffers()});
   EXPECT_FALSE(list.value()->status().ok());
   EXPECT_FALSE(device_->submit(*list.value()).ok());
   EXPECT_EQ(TextureLightComputePass::variantName({true, true, true, 8}),

@@ -46,12 +46,15 @@ class ComputeLightHarness {
   void expectComputeMatchesRaster();
   // Gutter texels hold the CPU's lighting of the extrapolated surface (forward scatter on).
   void expectGutterLightsTheExtrapolatedSurface();
+  // With the map's own tile list (the non-empty tiles), texels of unlisted tiles keep their poison and every
+  // texel of a listed tile is what lighting every tile writes.
+  void expectEmptyTilesAreUntouched();
   // An unprepared variant fails the list, as the raster pass's does.
   void expectAnUnpreparedVariantFailsTheList();
 
  private:
   TextureLightPass::Inputs inputsFor(const ComputeLightScene& scene);
-  TexturePixels run(TextureLightPass::Inputs inputs, bool compute);
+  TexturePixels run(TextureLightPass::Inputs inputs, bool compute, const GpuTexelSurfaceMap* map = nullptr);
   rhi::OwnedTexture lightTexture(rhi::TextureUsage usage, const char* name);
   rhi::OwnedTexture blurSizeMap();
 

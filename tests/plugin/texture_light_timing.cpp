@@ -128,7 +128,7 @@ Status timeRow(rhi::Device& device, Passes& passes, uint32_t level, uint32_t siz
                             passes.raster->record(list, inputs);
                           }));
   DERMIS_ASSIGN_OR_RETURN(double computeMs, medianMs(device, [&](rhi::CommandList& list) {
-                            passes.compute->record(list, {inputs, &gpuMap});
+                            passes.compute->record(list, {inputs, gpuMap.buffers()});
                           }));
   std::printf("| %u | %zu | %u^2 | %s | %.2f | %.2f | %.2f | %.0f |\n", level, mesh.triangleCount(), size,
               features ? "shadows (16 taps) + scatter" : "N.L", rasterMs, computeMs, rasterMs / computeMs,

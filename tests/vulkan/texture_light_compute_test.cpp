@@ -33,6 +33,10 @@ TEST_F(ComputeLightVulkan, GutterTexelsLightTheExtrapolatedSurface) {
   harness->expectGutterLightsTheExtrapolatedSurface();
 }
 
+TEST_F(ComputeLightVulkan, EmptyTilesAreNotDispatched) {
+  harness->expectEmptyTilesAreUntouched();
+}
+
 TEST_F(ComputeLightVulkan, AnUnpreparedVariantFailsTheList) {
   harness->expectAnUnpreparedVariantFailsTheList();
 }
