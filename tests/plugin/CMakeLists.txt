@@ -96,6 +96,11 @@ dermis_add_test(dermis_compute_chain_plan_mock_tests LABEL unit
   SOURCES compute_chain_plan_mock_test.cpp
   LIBRARIES dermis::toolkit dermis::rhi_mock)
 
+# The compute chain's final image against the raster chain's, every kernel, on OpenGL (llvmpipe).
+dermis_add_test(dermis_compute_chain_frame_gl_tests LABEL gl
+  SOURCES compute_chain_frame_gl_test.cpp
+  LIBRARIES dermis::toolkit dermis::egl dermis_checked_gl_device)
+
 # The final pass's direct lighting (no blur, no light texture) against the texture-space path it replaces.
 dermis_add_test(dermis_direct_lighting_gl_tests LABEL gl
   SOURCES direct_lighting_gl_test.cpp
