@@ -289,7 +289,9 @@ void ComputeLightHarness::expectEmptyTilesAreUntouched() {
     for (uint32_t x = 0; x < kWidth; ++x) {
       const size_t i = (size_t(y) * kWidth + x) * 4;
       const bool inList = isListed[(y / TexelSurfaceMap::kTile) * map_.tilesX() + x / TexelSurfaceMap::kTile];
-      if (!inList) EXPECT_EQ(map_.decode(x, y).kind, TexelSurfaceMap::Kind::Empty) << x << ", " << y;
+      if (!inList) {
+        EXPECT_EQ(map_.decode(x, y).kind, TexelSurfaceMap::Kind::Empty) << x << ", " << y;
+      }
       for (int k = 0; k < 4; ++k) {
         if (!inList) poisonLost += skipping.values[i + k] != kPoison;
         if (inList) differing += skipping.values[i + k] != every.values[i + k];
