@@ -234,7 +234,7 @@ TEST_P(Frames, CharactersAtScale1eMinus3And1e3ShadeLikeAtScale1) {
     Light fill = directionalAt(-40.0, 0.3f);
     frame.lights = {key, fill};
     frame.settings.shadowMapSize = 512;
-    // The raster chain, whose light texture holds the covered texels alone: the compute chain's lights its
+    // The raster chain, whose light texture holds the covered texels alone: the compute chain lights its
     // gutter too, as wide as the blur's band, which is in millimetres and so spans other texels at each
     // scale.
     frame.settings.textureLightImplementation = RenderSettings::TextureLightImplementation::Raster;
