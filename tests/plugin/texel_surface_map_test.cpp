@@ -222,6 +222,32 @@ TEST(TexelSurfaceMap, SharedEdgesThroughTexelCentresLeaveNoHoles) {
   }
 }
 
+// The tile list is exactly the 8 x 8 tiles (partial ones at the right and bottom edges included) holding a
+// covered or gutter texel, row-major; everyTile lists them all.
+TEST(TexelSurfaceMap, TilesListExactlyTheBlocksWithACoveredOrGutterTexel) {
+  const RenderMesh mesh = refinedHead(1);
+  constexpr uint32_t kWidth = 404, kHeight = 300, kBand = 2;  // not multiples of the tile
+  auto map = buildTexelSurfaceMap(mesh.uvs, mesh.indices, kWidth, kHeight, kBand);
+  ASSERT_TRUE(map.ok()) << map.error().describe();
+  constexpr uint32_t kTile = TexelSurfaceMap::kTile;
+  ASSERT_EQ(map->tilesX(), (kWidth + kTile - 1) / kTile);
+  ASSERT_EQ(map->tilesY(), (kHeight + kTile - 1) / kTile);
+  std::vector<uint32_t> expected;
+  for (uint32_t ty = 0; ty < map->tilesY(); ++ty)
+    for (uint32_t tx = 0; tx < map->tilesX(); ++tx) {
+      bool filled = false;
+      for (uint32_t y = ty * kTile; y < (ty + 1) * kTile && y < kHeight; ++y)
+        for (uint32_t x = tx * kTile; x < (tx + 1) * kTile && x < kWidth; ++x)
+          filled = filled || map->decode(x, y).kind != Kind::Empty;
+      if (filled) expected.push_back(tx | ty << 16);
+    }
+  EXPECT_EQ(map->tiles, expected);
+  EXPECT_LT(map->tiles.size(), size_t(map->tilesX()) * map->tilesY()) << "the layout leaves tiles empty";
+  EXPECT_GT(map->tiles.size(), 0u);
+  EXPECT_EQ(everyTile(*map).size(), size_t(map->tilesX()) * map->tilesY());
+  EXPECT_EQ(TexelSurfaceMap::tileListBytes(kWidth, kHeight), (1 + uint64_t(51) * 38) * 4);
+}
+
 TEST(TexelSurfaceMap, InvalidInputIsAnError) {
   const std::vector<glm::vec2> uvs = {{0, 0}, {1, 0}, {0, 1}};
   const std::vector<uint32_t> triangle = {0, 1, 2};
