@@ -14,6 +14,8 @@
 namespace dermis {
 namespace {
 
+constexpr uint64_t kMaxStorageBufferBytes = uint64_t(1) << 27;
+
 // Shrinking the light texture waits until the wanted extent is this far below the smaller size, so a
 // character hovering around a size boundary keeps one size.
 constexpr float kShrinkHysteresis = 0.8f;
@@ -127,7 +129,6 @@ LightTextureInputs lightTextureInputs(const FrameFacts& frame, const Character& 
     inputs.faceShadowFactor = settings.faceShadowFactor;
   }
   inputs.dilation = settings.dilation;
-  inputs.computeLight = frame.computeLight;
   inputs.blur = frame.blurs;
   if (frame.blurs) {
     inputs.blurFragment = frame.poissonFragment;
@@ -154,6 +155,21 @@ void decideTextureLight(FrameFacts& f, const rhi::DeviceInfo& device) {
                              std::to_string(device.maxComputeGroupSize) + " threads, a tile needs " +
                              std::to_string(tileThreads);
   f.computeLight = f.computeLightDeclines.empty();
+}
+
+// The character keeps the frame's choice unless its texel map would pass the storage-buffer range every
+// device addresses (GL's GL_MAX_SHADER_STORAGE_BLOCK_SIZE and Vulkan's maxStorageBufferRange are at least
+// 2^27 bytes): an 8192² map takes 512 MiB.
+void decideTextureLight(CharacterFacts& f, const FrameFacts& frame) {
+  f.computeLight = f.inputs.computeLight;
+  if (f.computeLight || !frame.computeLight) {
+    f.computeLightDeclines = frame.computeLightDeclines;
+    return;
+  }
+  f.computeLightDeclines = "texture_light.compute: the " + std::to_string(f.lightWidth) + "x" +
+                           std::to_string(f.lightHeight) + " texel map takes " +
+                           std::to_string(TexelSurfaceMap::texelBytes(f.lightWidth, f.lightHeight) >> 20) +
+                           " MiB, past the 128 MiB a storage buffer is sure to address";
 }
 
 void decideReasons(FrameFacts& f) {
@@ -214,15 +230,18 @@ Result<CharacterFacts> characterFacts(const FrameFacts& frame, uint32_t id, cons
     DERMIS_ASSIGN_OR_RETURN(f.blur, blurFacts(frame, c, f.lightWidth, profiles));
   }
   f.inputs = lightTextureInputs(frame, c, f.lightWidth, f.lightHeight);
+  f.inputs.computeLight = frame.computeLight &&
+                          TexelSurfaceMap::texelBytes(f.lightWidth, f.lightHeight) <= kMaxStorageBufferBytes;
   f.reusesLightTexture =
       frame.settings.reuseUnchangedLighting && !frame.direct && c.lit && *c.lit == f.inputs;
   f.relights = !frame.direct && !f.reusesLightTexture;
   if (frame.keyLight && !f.reusesLightTexture && !f.bounds) {
     DERMIS_ASSIGN_OR_RETURN(f.bounds, characterBounds(c));
   }
+  decideTextureLight(f, frame);
   const bool dilates = !frame.direct && frame.settings.dilation;
-  f.keepsDilated = dilates && !frame.computeLight;
-  f.dilatesInPlace = dilates && frame.computeLight;
+  f.keepsDilated = dilates && !f.computeLight;
+  f.dilatesInPlace = dilates && f.computeLight;
   f.keepsBlurred = frame.blurs;
   // Without blur the band is the dilation's 2 texels (filtering and mip margin).
   if (dilates) f.dilationBandTexels = frame.blurs ? f.blur.bandTexels : 2;

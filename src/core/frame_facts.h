@@ -63,6 +63,9 @@ struct CharacterFacts {
   // keepsDilated: a dilated copy of the light texture (the raster chain's); with the compute light the light
   // texture itself is dilated (its gutter extrapolated over the band), which dilatesInPlace says.
   bool keepsDilated = false, keepsBlurred = false, dilatesInPlace = false;
+  // The frame's computeLight, unless this character's map is too large for a storage buffer (which says).
+  bool computeLight = false;
+  std::string computeLightDeclines;
   uint32_t dilationBandTexels = 0;  // 0 without dilation
   BlurFacts blur;                   // when it blurs
   TextureLightPass::Features lighting;

@@ -77,6 +77,10 @@ class FramePass {
   virtual PlannedPass slot() const = 0;
   // Why another implementation of the slot serves this frame; nullopt: this one does.
   virtual std::optional<std::string> declines(const FrameFacts&) const { return std::nullopt; }
+  // The same for one character, for an implementation whose limits depend on it (declines by default).
+  virtual std::optional<std::string> declinesFor(const FrameFacts& frame, const CharacterFacts&) const {
+    return declines(frame);
+  }
   // Resources shared by every character, declared once per frame.
   virtual Status declareShared(const FrameFacts&, std::vector<ResourceDecl>&) const { return okStatus(); }
   // `plan` is the character's public plan, for the fields this pass owns (e.g. CharacterPlan::final).

@@ -11,10 +11,10 @@ namespace {
 // The list entry that serves `slot` this frame: the first that does not decline it; `declined` gets why each
 // before it did.
 Result<FramePass*> implementationOf(const FramePassList& passes, PlannedPass slot, const FrameFacts& frame,
-                                    std::vector<std::string>& declined) {
+                                    const CharacterFacts& facts, std::vector<std::string>& declined) {
   for (const auto& pass : passes) {
     if (pass->slot() != slot) continue;
-    std::optional<std::string> why = pass->declines(frame);
+    std::optional<std::string> why = pass->declinesFor(frame, facts);
     if (!why) return pass.get();
     declined.push_back(std::move(*why));
   }
@@ -42,7 +42,7 @@ Status planCharacter(const FramePassList& passes, const FrameFacts& frame, Plann
   for (int i = 0; i < kPlannedPassCount; ++i) {
     const PlannedPass slot = PlannedPass(i);
     std::vector<std::string> declined;
-    DERMIS_ASSIGN_OR_RETURN(FramePass * pass, implementationOf(passes, slot, frame, declined));
+    DERMIS_ASSIGN_OR_RETURN(FramePass * pass, implementationOf(passes, slot, frame, facts, declined));
     DERMIS_ASSIGN_OR_RETURN(PassSetup setup, pass->setup(frame, facts, p));
     PassPlan& entry = p.passes[i];
     entry = {slot, setup.runs, setup.runs ? setup.variant : "", setup.runs ? "" : setup.omittedBecause,

@@ -46,7 +46,7 @@ struct BlurTextures {
 };
 inline BlurTextures blurTextures(const PassContext& context) {
   const bool dilated = context.facts.keepsDilated;
-  const bool stretchDilated = dilated || context.frame.computeLight;
+  const bool stretchDilated = dilated || context.facts.computeLight;
   return {context.texture(dilated ? ".dilated" : ".light"),
           context.texture(stretchDilated ? ".stretch" : ".stretch_raw"), context.texture(".blurred")};
 }

@@ -123,7 +123,7 @@ class StretchFramePass final : public TypedFramePass<StretchConfig> {
     }
     const Character& c = *facts.character;
     const uint32_t w = facts.lightWidth, h = facts.lightHeight;
-    config = {frame.settings.dilation ? facts.blur.bandTexels : 0, frame.computeLight};
+    config = {frame.settings.dilation ? facts.blur.bandTexels : 0, facts.computeLight};
     if (!config.fromTexelMap)
       setup.resources.push_back(textureResource(c.name + ".stretch_raw", StretchPass::kFormat,
                                                 rhi::TextureUsage::RenderTarget | rhi::TextureUsage::Sampled,

@@ -1,7 +1,8 @@
 // The frame's texture-space lighting in compute (TextureLightComputePass): the TextureLight slot's first
 // implementation, which serves unless RenderSettings asks for the raster pass or the device cannot run it
-// (FrameFacts::computeLight). Its light texture comes out dilated (the map's gutter, as wide as the band the
-// dilation would fill), so the plan leaves the Dilation pass out and the blur and final pass read it.
+// (FrameFacts::computeLight), or the character's map would be too large (CharacterFacts::computeLight). Its
+// light texture comes out dilated (the map's gutter, as wide as the band the dilation would fill), so the
+// plan leaves the Dilation pass out and the blur and final pass read it.
 //
 // The character keeps the texel -> surface map (Character::texelMap), built on the CPU the first time a
 // frame needs it and again only when the planned light-texture size or band changes; its GPU buffers are
@@ -29,9 +30,9 @@ class TextureLightComputeFramePass final : public TypedFramePass<std::monostate>
  public:
   explicit TextureLightComputeFramePass(TextureLightComputePass pass) : pass_(std::move(pass)) {}
   PlannedPass slot() const override { return PlannedPass::TextureLight; }
-  std::optional<std::string> declines(const FrameFacts& frame) const override {
-    if (frame.computeLight) return std::nullopt;
-    return frame.computeLightDeclines;
+  std::optional<std::string> declinesFor(const FrameFacts&, const CharacterFacts& facts) const override {
+    if (facts.computeLight) return std::nullopt;
+    return facts.computeLightDeclines;
   }
 
  protected:

@@ -215,6 +215,22 @@ TEST_F(ComputeChainOnMock, EmptyTilesOfTheDefaultHeadAreNotListed) {
   }
 }
 
+// A map past the storage-buffer range every device addresses (2^27 bytes: 4096² texels) is not built: that
+// character takes the raster chain, the plan saying why.
+TEST_F(ComputeChainOnMock, RasterServesACharacterWhoseMapWouldPassTheStorageBufferRange) {
+  start({}, 8192);
+  auto plan = renderer->plan(camera, lights, settings, target());
+  ASSERT_TRUE(plan.ok()) << plan.error().describe();
+  const CharacterPlan& p = plan.value().characters[0];
+  EXPECT_EQ(p.pass(PlannedPass::TextureLight).variant, "texture_light+shadows+blur_size_map+pcf8");
+  EXPECT_EQ(
+      p.pass(PlannedPass::TextureLight).declined,
+      (std::vector<std::string>{"texture_light.compute: the 8192x8192 texel map takes 512 MiB, past the "
+                                "128 MiB a storage buffer is sure to address"}));
+  EXPECT_TRUE(p.runs(PlannedPass::Dilation));
+  EXPECT_EQ(resource(p, "head.texel_map"), nullptr);
+}
+
 TEST_F(ComputeChainOnMock, RasterServesWhereTheDevicesGroupsCannotHoldATile) {
   MockDeviceDesc small;
   small.info.maxComputeGroupSize = 32;
