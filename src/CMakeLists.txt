@@ -37,6 +37,8 @@ add_library(dermis STATIC
   passes/texel_surface_map.cpp
   passes/texture_light_compute_pass.cpp
   passes/texture_light_pass.cpp
+  passes/texture_light_compute_frame_pass.cpp
+  passes/stretch_compute_pass.cpp
   renderer/decide_facts.cpp
   renderer/frame.cpp
   renderer/frame_passes.cpp

@@ -40,15 +40,17 @@ inline bool blurLeftOut(const FrameFacts& frame, const CharacterFacts& facts, Pa
   return false;
 }
 
-// What a kernel reads and writes: the dilated light (the light when the frame does not dilate), the stretch
-// map dilated like it, and the blurred target.
+// What a kernel reads and writes: the dilated light (the light when the frame does not dilate, or when the
+// compute light dilated it in place), the stretch map dilated like it (the compute stretch map always is:
+// it follows the light's texel map), and the blurred target.
 struct BlurTextures {
   rhi::TextureHandle source, stretch, target;
 };
 inline BlurTextures blurTextures(const PassContext& context) {
   const bool dilated = context.facts.keepsDilated;
+  const bool stretchDilated = dilated || context.facts.computeLight;
   return {context.character.texture(dilated ? ".dilated" : ".light"),
-          context.character.texture(dilated ? ".stretch" : ".stretch_raw"),
+          context.character.texture(stretchDilated ? ".stretch" : ".stretch_raw"),
           context.character.texture(".blurred")};
 }
 

@@ -13,6 +13,7 @@
 #include "graph/resource_fitter.h"
 #include "model/light_texture_inputs.h"
 #include "passes/character_geometry.h"
+#include "passes/texel_surface_map.h"
 
 namespace dermis {
 
@@ -51,6 +52,18 @@ struct Character {
   rhi::BufferHandle buffer(std::string_view suffix) const {
     return resources.buffer(name + std::string(suffix));
   }
+
+  // The compute light's texel -> surface map (passes/texel_surface_map.h) of the refined mesh's UV layout,
+  // built on the CPU when a frame first needs it at a light-texture size and gutter band, and again only when
+  // the plan's size or band changes; `written` is the planned buffers it was last written into (new buffers
+  // from the fitter get it again). `zeroedLight` is the light texture whose unlisted tiles were cleared.
+  struct TexelMap {
+    uint32_t band = 0;
+    TexelSurfaceMap map;
+    TexelSurfaceMapBuffers written;
+  };
+  std::optional<TexelMap> texelMap;
+  rhi::TextureHandle zeroedLight;
 
   // Change detection: bumped by setJointMatrices and setTransform (the material cannot change after
   // addCharacter). skinnedPoseVersion is the pose the vertex buffer holds.

@@ -10,10 +10,13 @@
 #include "dermis/skeleton.h"
 #include "model/key_light.h"
 #include "passes/final_pass.h"
+#include "passes/texel_surface_map.h"
 #include "passes/texture_light_pass.h"
 
 namespace dermis {
 namespace {
+
+constexpr uint64_t kMaxStorageBufferBytes = uint64_t(1) << 27;
 
 // Shrinking the light texture waits until the wanted extent is this far below the smaller size, so a
 // character hovering around a size boundary keeps one size.
@@ -143,6 +146,34 @@ LightTextureInputs lightTextureInputs(const FrameFacts& frame, const Character& 
   return inputs;
 }
 
+// Compute unless the settings ask for raster or the device's groups cannot hold a tile (the texture-light
+// formats' storage writes are core in GL 4.5 and Vulkan, which the dilation and blur rely on already).
+void decideTextureLight(FrameFacts& f, const rhi::DeviceInfo& device) {
+  const uint32_t tileThreads = TexelSurfaceMap::kTile * TexelSurfaceMap::kTile;
+  if (f.settings.textureLightImplementation == RenderSettings::TextureLightImplementation::Raster)
+    f.computeLightDeclines = "texture_light.compute: RenderSettings::textureLightImplementation is Raster";
+  else if (device.maxComputeGroupSize < tileThreads)
+    f.computeLightDeclines = "texture_light.compute: the device's compute groups hold " +
+                             std::to_string(device.maxComputeGroupSize) + " threads, a tile needs " +
+                             std::to_string(tileThreads);
+  f.computeLight = f.computeLightDeclines.empty();
+}
+
+// The character keeps the frame's choice unless its texel map would pass the storage-buffer range every
+// device addresses (GL's GL_MAX_SHADER_STORAGE_BLOCK_SIZE and Vulkan's maxStorageBufferRange are at least
+// 2^27 bytes): an 8192² map takes 512 MiB.
+void decideTextureLight(CharacterFacts& f, const FrameFacts& frame) {
+  f.computeLight = f.inputs.computeLight;
+  if (f.computeLight || !frame.computeLight) {
+    f.computeLightDeclines = frame.computeLightDeclines;
+    return;
+  }
+  f.computeLightDeclines = "texture_light.compute: the " + std::to_string(f.lightWidth) + "x" +
+                           std::to_string(f.lightHeight) + " texel map takes " +
+                           std::to_string(TexelSurfaceMap::texelBytes(f.lightWidth, f.lightHeight) >> 20) +
+                           " MiB, past the 128 MiB a storage buffer is sure to address";
+}
+
 void decideReasons(FrameFacts& f) {
   f.noShadowReason = !f.settings.shadows ? "shadows off (RenderSettings::shadows)" : "no light casts shadows";
   f.noBlurReason = "blur off (RenderSettings::blur)";
@@ -155,10 +186,10 @@ void decideReasons(FrameFacts& f) {
 
 Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> lights,
                               const RenderSettings& settings, const FrameTarget& target,
-                              uint32_t maxTextureSize, ProfileCache& profiles) {
+                              const rhi::DeviceInfo& device, ProfileCache& profiles) {
   DERMIS_TRY(validateLights(lights));
   DERMIS_TRY(checkSettings(settings, profiles));
-  FrameFacts f{camera, lights, settings, target, maxTextureSize};
+  FrameFacts f{camera, lights, settings, target, device.maxTextureSize};
   f.output = settings.toneMap ? FinalPass::Output::ToneMappedSrgb : FinalPass::Output::LinearHdr;
   DERMIS_TRY(checkTarget(target, settings, f.output));
   const int key = settings.shadows ? keyLightIndex(lights) : -1;
@@ -171,6 +202,7 @@ Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> light
                       settings.blurImplementation == RenderSettings::BlurImplementation::Fragment;
   if (f.blurs && f.kernel == BlurKernel::PoissonDisc)
     f.poissonRadiiMm = poissonDiscRadiiMm(settings.profile, settings.blurTaps);
+  decideTextureLight(f, device);
   decideReasons(f);
   return f;
 }
@@ -200,16 +232,21 @@ Result<CharacterFacts> characterFacts(const FrameFacts& frame, uint32_t id, cons
     DERMIS_ASSIGN_OR_RETURN(f.blur, blurFacts(frame, c, f.lightWidth, profiles));
   }
   f.inputs = lightTextureInputs(frame, c, f.lightWidth, f.lightHeight);
+  f.inputs.computeLight = frame.computeLight &&
+                          TexelSurfaceMap::texelBytes(f.lightWidth, f.lightHeight) <= kMaxStorageBufferBytes;
   f.reusesLightTexture =
       frame.settings.reuseUnchangedLighting && !frame.direct && c.lit && *c.lit == f.inputs;
   f.relights = !frame.direct && !f.reusesLightTexture;
   if (frame.keyLight && !f.reusesLightTexture && !f.bounds) {
     DERMIS_ASSIGN_OR_RETURN(f.bounds, characterBounds(c));
   }
-  f.keepsDilated = !frame.direct && frame.settings.dilation;
+  decideTextureLight(f, frame);
+  const bool dilates = !frame.direct && frame.settings.dilation;
+  f.keepsDilated = dilates && !f.computeLight;
+  f.dilatesInPlace = dilates && f.computeLight;
   f.keepsBlurred = frame.blurs;
   // Without blur the band is the dilation's 2 texels (filtering and mip margin).
-  if (f.keepsDilated) f.dilationBandTexels = frame.blurs ? f.blur.bandTexels : 2;
+  if (dilates) f.dilationBandTexels = frame.blurs ? f.blur.bandTexels : 2;
   f.lighting.shadows = frame.keyLight != nullptr;
   f.lighting.forwardScatter = frame.scatter;
   f.lighting.blurSizeMap = !c.material.blurSizeIsOne && !frame.direct;

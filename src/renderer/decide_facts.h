@@ -7,6 +7,7 @@
 
 #include "dermis/frame.h"
 #include "dermis/lights.h"
+#include "dermis/rhi/device.h"
 #include "graph/frame_facts.h"
 #include "model/profile_cache.h"
 #include "passes/character.h"
@@ -16,7 +17,7 @@ namespace dermis {
 // Validates the arguments (lights, settings, target) and decides the frame's facts.
 Result<FrameFacts> frameFacts(const Camera& camera, std::span<const Light> lights,
                               const RenderSettings& settings, const FrameTarget& target,
-                              uint32_t maxTextureSize, ProfileCache& profiles);
+                              const rhi::DeviceInfo& device, ProfileCache& profiles);
 
 Result<CharacterFacts> characterFacts(const FrameFacts& frame, uint32_t id, const Character& c,
                                       ProfileCache& profiles);
