@@ -41,8 +41,11 @@ layout(location = 3) in vec4 worldTangent;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  // A back face reaches here only for a double-sided material (the pipeline culls them otherwise); it is
+  // shaded as the surface seen from that side.
+  vec3 facingNormal = gl_FrontFacing ? worldNormal : -worldNormal;
 #ifdef DERMIS_DIRECT_LIGHT
-  vec3 surfaceNormal = dermisSafeNormalize(worldNormal, vec3(0.0, 0.0, 1.0));
+  vec3 surfaceNormal = dermisSafeNormalize(facingNormal, vec3(0.0, 0.0, 1.0));
   vec3 viewDirection = dermisSafeNormalize(params.camera.xyz - worldPosition, surfaceNormal);
   float keyFactor = 1.0;
 #ifdef DERMIS_SHADOWS
@@ -60,7 +63,7 @@ void main() {
   vec3 color = (texture(baseColorMap, uv) * params.baseColorFactor).rgb * irradiance;
 
 #ifdef DERMIS_SPECULAR
-  vec3 normal = dermisSafeNormalize(worldNormal, vec3(0.0, 0.0, 1.0));
+  vec3 normal = dermisSafeNormalize(facingNormal, vec3(0.0, 0.0, 1.0));
 #ifdef DERMIS_NORMAL_MAP
   vec3 tangentSpace =
       dermisTangentSpaceNormal(texture(normalMap, uv).rg, params.specular.z, params.specular.w);

@@ -84,6 +84,13 @@ struct Material {
   // map: blurSizeScale everywhere.
   TextureData<float> blurSize;
   float blurSizeScale = 1.0f;
+
+  // Drawn from both sides (glTF doubleSided): the camera pass culls no faces and shades a back face with its
+  // normal reversed. Texture-space lighting keeps one texel per surface point, so the diffuse light a back
+  // face shows is the front's; the specular (and the per-pixel light of RenderSettings without subsurface
+  // blur) is the back's own. Off: back faces are culled, as for the closed skin meshes the technique is made
+  // for.
+  bool doubleSided = false;
 };
 
 }  // namespace dermis

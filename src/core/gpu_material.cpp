@@ -285,6 +285,7 @@ Result<GpuMaterial> GpuMaterial::upload(rhi::Device& device, const Material& mat
   out.specularExponent = material.specularExponent;
   out.normalScale = normal.scale;
   out.normalGreen = normal.green;
+  out.doubleSided = material.doubleSided;
   out.hasSpecularMap = material.specular.present();
   out.hasNormalMap = normal.present();
   out.blurSizeIsOne = !material.blurSize.present() && material.blurSizeScale == 1.0f;

@@ -38,6 +38,7 @@ struct GpuMaterial {
   NormalGreen normalGreen = NormalGreen::PlusV;
   bool hasSpecularMap = false;
   bool hasNormalMap = false;
+  bool doubleSided = false;  // Material::doubleSided
   // No blur-size map and a scale of 1: texture lighting can skip the map
   // (TextureLightPass::Inputs::blurSizeMap null) and get the same blur size of 1.
   bool blurSizeIsOne = true;

@@ -87,6 +87,7 @@ Result<Material> toCoreMaterial(const MaterialDesc& desc, const ConvertOptions& 
   material.normal.scale = desc.normalScale;
   material.normal.green = NormalGreen::MinusV;
   material.blurSizeScale = desc.blurSizeScale;
+  material.doubleSided = desc.doubleSided;
 
   DERMIS_ASSIGN_OR_RETURN(const image::Image* base, loadedImage(desc, desc.baseColor, "base colour map", 1));
   if (base) {

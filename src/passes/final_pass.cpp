@@ -42,6 +42,7 @@ FinalPass::Config FinalPass::configFor(const GpuMaterial& material, Output outpu
   config.output = output;
   config.specular = material.specularIntensity > 0.0f;
   config.normalMap = config.specular && material.hasNormalMap;
+  config.cullBackFaces = !material.doubleSided;
   return config;
 }
 

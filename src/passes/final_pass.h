@@ -8,7 +8,8 @@
 // origin, no flip) the top of the picture is the colour target's last row, on top-left-origin backends its
 // row 0. A host writing an image file from a GL readback (row 0 first) flips rows. Winding is unchanged by
 // the flip (front faces are counter-clockwise on screen either way); a model matrix that mirrors (negative
-// determinant) turns them clockwise, so draw such a mesh with Config::cullBackFaces off.
+// determinant) turns them clockwise, so such a mesh shows its back faces: give it a mesh mirrored in its
+// positions instead.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +47,7 @@ class FinalPass {
     // The normal map perturbs the specular's normal only (diffuse light comes from the light texture), so it
     // is compiled out along with the specular.
     bool normalMap = true;
-    bool cullBackFaces = true;   // closed skin meshes; off for open or double-sided ones
+    bool cullBackFaces = true;   // closed skin meshes; off for Material::doubleSided (see configFor)
     float maxAnisotropy = 4.0f;  // of the material maps' trilinear sampler
     // No light texture: the irradiance is computed per pixel as texture-space lighting computes it per texel
     // (skin_irradiance.glsl), for frames without subsurface blur. `lighting` says which of its features are
@@ -59,7 +60,7 @@ class FinalPass {
   // A key unique per distinct pipeline, for caching passes by config.
   static uint32_t key(const Config& config);
   // The cheapest config that renders `material` fully: no normal mapping without a normal map, no specular
-  // when its intensity is 0.
+  // when its intensity is 0, no culling for a double-sided material.
   static Config configFor(const GpuMaterial& material, Output output);
 
   static Result<FinalPass> create(rhi::Device& device, ShaderCache& shaders, const Config& config);

@@ -590,5 +590,91 @@ TEST_F(Fixture, Bc5NormalMapMatchesReferenceAndRg8) {
   EXPECT_LE(renderGap, referenceGap + 2.0 * kTolerance);
 }
 
+// The dome seen from behind, lit from the camera's side. Back faces of a double-sided material are shaded as
+// the surface facing that way: the reference renders the dome with its normals reversed and its winding
+// turned, which is what the back faces must look like (specular and normal map included).
+struct BackView {
+  glm::vec3 camera{0.35f, 0.45f, -1.9f};
+  glm::mat4 viewProjection = glm::perspectiveRH_ZO(glm::radians(38.0f), float(kWidth) / kHeight, 0.5f, 5.0f) *
+                             glm::lookAt(camera, glm::vec3(0.0f, 0.0f, 0.05f), glm::vec3(0.0f, 1.0f, 0.0f));
+};
+
+RenderMesh reversed(RenderMesh mesh) {
+  for (glm::vec3& n : mesh.normals) n = -n;
+  for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
+  return mesh;
+}
+
+void viewFromBehind(Scene& scene) {
+  const BackView back;
+  scene.camera = back.camera;
+  scene.viewProjection = back.viewProjection;
+  for (Light& light : scene.lights) {
+    light.direction.z = -light.direction.z;
+    light.position.z = -light.position.z;
+  }
+}
+
+TEST_F(Fixture, DoubleSidedBackFacesMatchReversedSurface) {
+  Material material = testMaterial();
+  material.doubleSided = true;
+  const GpuMaterial gpu = upload(material);
+  FinalPass::Config cfg = FinalPass::configFor(gpu, FinalPass::Output::LinearHdr);
+  EXPECT_FALSE(cfg.cullBackFaces);
+  cfg.maxAnisotropy = 1.0f;
+  const FinalPass pass = makePass(cfg);
+  viewFromBehind(scene);
+  test::poisonTexture(*gl.device, color.get(), kPoison);
+  render(pass, inputs(gpu, color.get()));
+  auto pixels = readTexture(*gl.device, color.get(), kWidth, kHeight, rhi::Format::RGBA16F);
+  ASSERT_TRUE(pixels.ok()) << pixels.error().describe();
+
+  const RenderMesh back = reversed(scene.mesh);
+  const test::RefMaterial refMat = refMaterial(gpu, material);
+  test::RefScene refs = refScene(refMat, cfg);
+  refs.mesh = &back;
+  const std::vector<test::RefPixel> ref = test::referenceFinal(refs);
+  expectMatch(compare(*pixels, ref, 0.0f, linear), kTolerance, "double-sided back faces");
+
+  // The lights reach the back faces' specular only through the reversed normal: the comparison above would
+  // fail on a shader that kept the front normal.
+  refs.specular = false;
+  const std::vector<test::RefPixel> diffuseOnly = test::referenceFinal(refs);
+  double specularShare = 0.0;
+  for (size_t i = 0; i < ref.size(); ++i)
+    if (interior(ref, i)) specularShare = std::max(specularShare, ref[i].color.x - diffuseOnly[i].color.x);
+  EXPECT_GT(specularShare, 0.02);
+}
+
+TEST_F(Fixture, SingleSidedBackFacesAreCulled) {
+  const Material material = testMaterial();
+  const GpuMaterial gpu = upload(material);
+  FinalPass::Config cfg = FinalPass::configFor(gpu, FinalPass::Output::LinearHdr);
+  EXPECT_TRUE(cfg.cullBackFaces);
+  const FinalPass pass = makePass(cfg);
+  viewFromBehind(scene);
+  test::poisonTexture(*gl.device, color.get(), kPoison);
+  render(pass, inputs(gpu, color.get()));
+  auto pixels = readTexture(*gl.device, color.get(), kWidth, kHeight, rhi::Format::RGBA16F);
+  ASSERT_TRUE(pixels.ok()) << pixels.error().describe();
+
+  const RenderMesh back = reversed(scene.mesh);
+  const test::RefMaterial refMat = refMaterial(gpu, material);
+  test::RefScene refs = refScene(refMat, cfg);
+  refs.mesh = &back;
+  const std::vector<test::RefPixel> ref = test::referenceFinal(refs);
+  size_t behind = 0, drawn = 0;
+  for (size_t i = 0; i < ref.size(); ++i) {
+    behind += interior(ref, i);
+    for (int c = 0; c < 4; ++c)
+      if (pixels->values[i * 4 + c] != 0.0f) {
+        ++drawn;
+        break;
+      }
+  }
+  EXPECT_GT(behind, 2000u) << "the dome must cover the view from behind";
+  EXPECT_EQ(drawn, 0u) << "back faces of a single-sided material were drawn";
+}
+
 }  // namespace
 }  // namespace dermis

@@ -260,6 +260,17 @@ TEST(MaterialConvert, ConvertsEveryMapAndScalar) {
   EXPECT_EQ(converted->normal.vectors.texels[0], glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
+TEST(MaterialConvert, DoubleSidedCarriesOver) {
+  import::MaterialDesc desc;
+  auto converted = import::toCoreMaterial(desc);
+  ASSERT_TRUE(converted.ok()) << converted.error().describe();
+  EXPECT_FALSE(converted->doubleSided);
+  desc.doubleSided = true;
+  converted = import::toCoreMaterial(desc);
+  ASSERT_TRUE(converted.ok()) << converted.error().describe();
+  EXPECT_TRUE(converted->doubleSided);
+}
+
 TEST(MaterialConvert, NormalMapsBecomeBc5WithAFullMipChain) {
   // An 8x4 map tilted along +x by a known angle: every level must decode back to that normal.
   const glm::vec3 tilted = glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f));

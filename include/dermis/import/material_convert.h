@@ -16,7 +16,7 @@ namespace dermis::import {
 //    NormalGreen::MinusV, glTF's green-up-the-image convention (see MaterialDesc::normal); the plugin encodes
 //    them;
 //  - blur size: the first channel.
-// doubleSided has no core counterpart (FinalPass::Config::cullBackFaces decides). A map that is present but
+// doubleSided becomes Material::doubleSided. A map that is present but
 // was not loaded (ImportOptions::loadTextures off) is a MaterialInvalid error naming it, as is a map whose
 // pixels do not match its extents or that has too few channels.
 struct ConvertOptions {
