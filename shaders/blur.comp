@@ -3,7 +3,8 @@
 // values of blur.frag (the same kernel function).
 #include "include/dermis/blur.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_TILE_SIZE, local_size_y = DERMIS_TILE_SIZE) in;
 
 layout(std140, binding = 0) uniform BlurParams { DermisBlurParams blur; };
 layout(binding = 1) uniform sampler2D dilatedLight;

@@ -2,7 +2,8 @@
 // Dilation, step 2 of 3: one jump-flooding round (Rong and Tan, "Jump Flooding in GPU with Applications to Voronoi
 // Diagram and Distance Transform", I3D 2006). Each texel keeps the nearest of the seeds held by itself and by its
 // eight neighbours `step` texels away.
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_TILE_SIZE, local_size_y = DERMIS_TILE_SIZE) in;
 
 layout(std140, binding = 0) uniform DilationParams {
   uvec4 sizeAndStep;  // xy: texture size; z: step in texels

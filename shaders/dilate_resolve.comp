@@ -2,7 +2,8 @@
 // Dilation, step 3 of 3: chart texels are copied as they are (bit for bit: half -> float -> half is exact), every
 // other texel whose seed lies within the fill radius copies its seed's rgba, and the rest become (0, 0, 0, 0).
 // The radius is band + 1 (DilationPass::fillRadius): the band, plus jump flooding's error within it.
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_TILE_SIZE, local_size_y = DERMIS_TILE_SIZE) in;
 
 layout(std140, binding = 0) uniform DilationParams {
   uvec4 sizeAndStep;  // xy: texture size; z: fill radius in texels

@@ -3,7 +3,8 @@
 // none (0xFFFFFFFF). A seed is its texel's coordinates packed as x | y << 16, not y * width + x: each round
 // decodes nine seeds per texel, and shifts are much cheaper than integer division (1.5x faster rounds on
 // llvmpipe). Textures stay below 65535 texels a side, so no seed equals the sentinel.
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_TILE_SIZE, local_size_y = DERMIS_TILE_SIZE) in;
 
 layout(std140, binding = 0) uniform DilationParams {
   uvec4 sizeAndStep;  // xy: texture size

@@ -13,24 +13,24 @@
 #ifdef DERMIS_DIRECT_LIGHT
 #include "include/dermis/skin_irradiance.glsl"
 // Must match dermis::gpu::FinalDirectUniforms (src/core/gpu_types.h) under std140.
-layout(std140, binding = 5) uniform FinalDirectParams {
+layout(std140, binding = DERMIS_FINAL_BINDING_DIRECT_PARAMS) uniform FinalDirectParams {
   mat4 shadowViewProjection;  // world to the key light's clip space (depth [0, 1])
   vec4 shadow;                // as TextureLightParams.shadow
   vec4 shadowFilter;          // x: PCF disc radius in shadow-map uv
   vec4 scatter;               // x: forward-scatter strength, y: Fresnel reflectance at normal incidence
 } direct;
 #ifdef DERMIS_SHADOWS
-layout(binding = 6) uniform sampler2DShadow shadowMap;
+layout(binding = DERMIS_FINAL_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 #endif
 #else
-layout(binding = 1) uniform sampler2D lightTexture;
+layout(binding = DERMIS_FINAL_BINDING_LIGHT_TEXTURE) uniform sampler2D lightTexture;
 #endif
-layout(binding = 2) uniform sampler2D baseColorMap;
+layout(binding = DERMIS_FINAL_BINDING_BASE_COLOR) uniform sampler2D baseColorMap;
 #ifdef DERMIS_SPECULAR
-layout(binding = 3) uniform sampler2D specularMap;
+layout(binding = DERMIS_FINAL_BINDING_SPECULAR) uniform sampler2D specularMap;
 #endif
 #ifdef DERMIS_NORMAL_MAP
-layout(binding = 4) uniform sampler2D normalMap;
+layout(binding = DERMIS_FINAL_BINDING_NORMAL) uniform sampler2D normalMap;
 #endif
 
 layout(location = 0) in vec3 worldPosition;

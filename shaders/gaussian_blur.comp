@@ -6,7 +6,8 @@
 //   DERMIS_GAUSSIAN_LAST: output (RGBA16F) = sum + weight x blur(source), nothing else written
 #include "include/dermis/gaussian_blur.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_TILE_SIZE, local_size_y = DERMIS_TILE_SIZE) in;
 
 layout(std140, binding = 0) uniform GaussianParams { DermisGaussianParams params; };
 layout(binding = 1) uniform sampler2D source;

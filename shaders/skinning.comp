@@ -5,7 +5,8 @@
 #include "include/dermis/skinning.glsl"
 #include "include/dermis/vertex_buffer.glsl"
 
-layout(local_size_x = 64) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_GROUP_SIZE_1D) in;
 
 layout(std140, binding = 0) uniform SkinningParams {
   uvec4 counts;  // x: vertices, y: joints

@@ -6,7 +6,8 @@
 // the triangle; empty texels get (0, 0, 0, 0), as the raster pass's clear leaves them.
 #include "include/dermis/texture_light.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "include/dermis/shared/constants.h"
+layout(local_size_x = DERMIS_TILE_SIZE, local_size_y = DERMIS_TILE_SIZE) in;
 
 // TexelSurfaceMap::kEmpty and kGutterBit.
 #define DERMIS_TEXEL_EMPTY 0xFFFFFFFFu

@@ -40,7 +40,7 @@ add_library(dermis::dermis ALIAS dermis)
 target_include_directories(dermis
   PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(dermis PUBLIC dermis::foundation dermis::rhi glm::glm PRIVATE dermis::shaders)
+target_link_libraries(dermis PUBLIC dermis::foundation dermis::rhi dermis::shaders glm::glm)
 dermis_set_warnings(dermis)
 
 # The CPU skeleton, animation and skinning: core code whatever DERMIS_WITH_IMPORT says, since the frame uses

@@ -13,7 +13,7 @@ namespace dermis {
 namespace {
 
 enum Binding : uint32_t { kParams = 0, kSource = 1, kTarget = 2, kStretch = 3 };
-constexpr uint32_t kTile = 8;  // local_size_x and _y of blur.comp
+constexpr uint32_t kTile = gpu::kTileSize;
 static_assert(sizeof(gpu::BlurUniforms::taps) / sizeof(glm::vec4) == kMaxPoissonTaps);
 
 Result<rhi::OwnedPipeline> createFragmentPipeline(rhi::Device& device, ShaderCache& shaders) {

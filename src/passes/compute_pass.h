@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "core/gpu_types.h"
 #include "core/shader_cache.h"
 
 namespace dermis {
 
-inline constexpr uint32_t kComputeGroupSize = 64;  // local_size_x of every 1D compute shader
+inline constexpr uint32_t kComputeGroupSize = gpu::kGroupSize1D;
 
 inline uint32_t groupsFor(uint32_t items) {
   return (items + kComputeGroupSize - 1) / kComputeGroupSize;

@@ -11,7 +11,7 @@ namespace dermis {
 namespace {
 
 enum Binding : uint32_t { kParams = 0, kFirst = 1, kSecond = 2, kThird = 3 };
-constexpr uint32_t kTile = 8;  // local_size_x and _y of the dilate_*.comp shaders
+constexpr uint32_t kTile = gpu::kTileSize;
 // Seeds are x | y << 16 with 0xFFFFFFFF for none (dilate_seed.comp), so a side must stay below 0xFFFF.
 constexpr uint32_t kMaxSide = 0xFFFF;
 

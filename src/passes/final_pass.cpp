@@ -12,14 +12,13 @@
 namespace dermis {
 
 namespace {
-// The bindings of final_params.glsl and final.frag.
-constexpr uint32_t kParamsBinding = 0;
-constexpr uint32_t kLightBinding = 1;
-constexpr uint32_t kBaseColorBinding = 2;
-constexpr uint32_t kSpecularBinding = 3;
-constexpr uint32_t kNormalBinding = 4;
-constexpr uint32_t kDirectParamsBinding = 5;
-constexpr uint32_t kShadowMapBinding = 6;
+constexpr uint32_t kParamsBinding = DERMIS_FINAL_BINDING_PARAMS;
+constexpr uint32_t kLightBinding = DERMIS_FINAL_BINDING_LIGHT_TEXTURE;
+constexpr uint32_t kBaseColorBinding = DERMIS_FINAL_BINDING_BASE_COLOR;
+constexpr uint32_t kSpecularBinding = DERMIS_FINAL_BINDING_SPECULAR;
+constexpr uint32_t kNormalBinding = DERMIS_FINAL_BINDING_NORMAL;
+constexpr uint32_t kDirectParamsBinding = DERMIS_FINAL_BINDING_DIRECT_PARAMS;
+constexpr uint32_t kShadowMapBinding = DERMIS_FINAL_BINDING_SHADOW_MAP;
 
 // The texture-lighting features the direct variant compiles in: shadows and forward scatter only.
 TextureLightPass::Features directFeatures(const FinalPass::Config& config) {

@@ -8,7 +8,7 @@ namespace dermis {
 namespace {
 
 enum Binding : uint32_t { kParams = 0, kSource = 1, kStretch = 2, kSum = 3, kOutput = 4 };
-constexpr uint32_t kTile = 8;  // local_size_x and _y of gaussian_blur.comp
+constexpr uint32_t kTile = gpu::kTileSize;
 enum Mode : int { kNone = 0, kInit = 1, kAdd = 2 };
 
 }  // namespace

@@ -9,15 +9,15 @@ namespace {
 
 // The bindings of texture_light.comp (0-2 those of texture_light.glsl, as in the raster pass).
 enum Binding : uint32_t {
-  kParams = 0,
-  kShadowMap = 1,
-  kBlurSizeMap = 2,
+  kParams = DERMIS_TEXTURE_LIGHT_BINDING_PARAMS,
+  kShadowMap = DERMIS_TEXTURE_LIGHT_BINDING_SHADOW_MAP,
+  kBlurSizeMap = DERMIS_TEXTURE_LIGHT_BINDING_BLUR_SIZE_MAP,
   kVertices = 3,
   kTriangles = 4,
   kTexelSurfaces = 5,
   kLightTexture = 6
 };
-constexpr uint32_t kTile = 8;  // local_size_x and _y of texture_light.comp
+constexpr uint32_t kTile = gpu::kTileSize;
 
 }  // namespace
 

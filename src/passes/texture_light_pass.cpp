@@ -11,10 +11,9 @@
 namespace dermis {
 
 namespace {
-// The bindings of texture_light_params.glsl and texture_light.frag.
-constexpr uint32_t kParamsBinding = 0;
-constexpr uint32_t kShadowMapBinding = 1;
-constexpr uint32_t kBlurSizeMapBinding = 2;
+constexpr uint32_t kParamsBinding = DERMIS_TEXTURE_LIGHT_BINDING_PARAMS;
+constexpr uint32_t kShadowMapBinding = DERMIS_TEXTURE_LIGHT_BINDING_SHADOW_MAP;
+constexpr uint32_t kBlurSizeMapBinding = DERMIS_TEXTURE_LIGHT_BINDING_BLUR_SIZE_MAP;
 
 // The smallest of kPcfTapCounts >= taps (the largest for more).
 uint32_t supportedTaps(uint32_t taps) {

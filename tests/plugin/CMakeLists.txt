@@ -4,6 +4,12 @@ dermis_add_test(dermis_plugin_gl_tests LABEL gl
   SOURCES texture_light_gl_test.cpp
   LIBRARIES dermis::reference dermis::egl)
 
+# The CPU mirrors of the shaders' blocks against the offsets the GL compiler gives the embedded shaders.
+dermis_add_test(dermis_gpu_layout_gl_tests LABEL gl
+  SOURCES gpu_layout_gl_test.cpp
+  LIBRARIES dermis::dermis dermis::egl dermis::glad)
+target_include_directories(dermis_gpu_layout_gl_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+
 if(DERMIS_WITH_IMPORT)
   # GPU skinning and refinement against the CPU reference on the shared Khronos samples. Uses internal headers.
   dermis_add_test(dermis_skin_refine_gl_tests LABEL gl

@@ -3,8 +3,9 @@
 // under std140; the CPU reference in tests/plugin/blur_reference.cpp mirrors every step here.
 #ifndef DERMIS_BLUR_GLSL
 #define DERMIS_BLUR_GLSL
+// DERMIS_BLUR_MAX_TAPS comes from the constants C++ shares.
 
-#define DERMIS_BLUR_MAX_TAPS 64
+#include "include/dermis/shared/constants.h"
 
 struct DermisBlurParams {
   vec4 radius;  // xyz: disc radius per channel in mm on the skin at alpha 1; w: the largest of them

@@ -5,7 +5,7 @@
 
 #include "include/dermis/lights.glsl"
 
-layout(std140, binding = 0) uniform FinalParams {
+layout(std140, binding = DERMIS_FINAL_BINDING_PARAMS) uniform FinalParams {
   mat4 model;
   mat4 normalMatrix;  // inverse transpose of model's upper 3x3, in a mat4 for std140
   mat4 viewProjection;

@@ -1,11 +1,11 @@
 // Light description and diffuse irradiance, shared by every pass and includable by hosts.
-// Must match dermis::GpuLight (src/core/gpu_types.h) under std140 rules.
+// DermisLight must match dermis::gpu::Light (src/core/gpu_types.h) under std140 rules.
 #ifndef DERMIS_LIGHTS_GLSL
 #define DERMIS_LIGHTS_GLSL
 
 #include "include/dermis/math.glsl"
-
-#define DERMIS_MAX_LIGHTS 3
+// DERMIS_MAX_LIGHTS comes from the constants C++ shares.
+#include "include/dermis/shared/constants.h"
 
 struct DermisLight {
   vec4 position;  // xyz world position (w = 1, point light) or direction towards the light (w = 0)

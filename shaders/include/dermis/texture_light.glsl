@@ -12,10 +12,10 @@
 #include "include/dermis/skin_irradiance.glsl"
 #include "include/dermis/texture_light_params.glsl"
 #ifdef DERMIS_SHADOWS
-layout(binding = 1) uniform sampler2DShadow shadowMap;
+layout(binding = DERMIS_TEXTURE_LIGHT_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 #endif
 #ifdef DERMIS_BLUR_SIZE_MAP
-layout(binding = 2) uniform sampler2D blurSizeMap;
+layout(binding = DERMIS_TEXTURE_LIGHT_BINDING_BLUR_SIZE_MAP) uniform sampler2D blurSizeMap;
 #endif
 
 // Irradiance at a world-space point with (unnormalised) normal `worldNormal`, and in alpha the blur size read

@@ -11,7 +11,7 @@
 // even with a point light on the surface (whose distance is clamped to 1e-4, lights.glsl).
 #define DERMIS_LIGHT_TEXTURE_MAX 65504.0
 
-layout(std140, binding = 0) uniform TextureLightParams {
+layout(std140, binding = DERMIS_TEXTURE_LIGHT_BINDING_PARAMS) uniform TextureLightParams {
   mat4 model;
   mat4 normalMatrix;  // inverse transpose of model's upper 3x3, in a mat4 for std140
   DermisLight lights[DERMIS_MAX_LIGHTS];

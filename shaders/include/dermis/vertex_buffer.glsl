@@ -4,7 +4,8 @@
 #ifndef DERMIS_VERTEX_BUFFER_GLSL
 #define DERMIS_VERTEX_BUFFER_GLSL
 
-#define DERMIS_VERTEX_FLOATS 12
+// DERMIS_VERTEX_FLOATS and the DERMIS_OFFSET_* float offsets.
+#include "include/dermis/shared/constants.h"
 
 #define DERMIS_READ_VEC3(buf, i, offset) \
   vec3(buf[(i) * DERMIS_VERTEX_FLOATS + (offset)], buf[(i) * DERMIS_VERTEX_FLOATS + (offset) + 1], buf[(i) * DERMIS_VERTEX_FLOATS + (offset) + 2])
@@ -12,10 +13,5 @@
   buf[(i) * DERMIS_VERTEX_FLOATS + (offset)] = (v).x;     \
   buf[(i) * DERMIS_VERTEX_FLOATS + (offset) + 1] = (v).y; \
   buf[(i) * DERMIS_VERTEX_FLOATS + (offset) + 2] = (v).z
-
-#define DERMIS_OFFSET_POSITION 0
-#define DERMIS_OFFSET_NORMAL 3
-#define DERMIS_OFFSET_UV 6
-#define DERMIS_OFFSET_TANGENT 8
 
 #endif
