@@ -18,6 +18,7 @@ add_library(dermis_import STATIC
   weights.cpp
   weld.cpp
   material_convert.cpp
+  character_convert.cpp
   message_id.cpp)
 add_library(dermis::import ALIAS dermis_import)
 target_include_directories(dermis_import PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

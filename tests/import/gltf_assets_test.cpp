@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "dermis/import/character.h"
+#include "dermis/skeleton.h"
 #include "gltf_test_util.h"
 
 namespace dermis::import {
@@ -136,6 +138,44 @@ TEST(GltfAssets, SimpleSkinSkinsToHandComputedPositions) {
   expectAt(8, -1.0f, 0.5f);
   for (const glm::vec3& p : skinned->positions) EXPECT_EQ(p.z, 0.0f);
   for (const glm::vec3& n : skinned->normals) EXPECT_NEAR(std::abs(n.z), 1.0f, 1e-6f);  // rotation about Z
+}
+
+TEST(GltfAssets, SimpleSkinBecomesACharacterDescWithItsBounds) {
+  DERMIS_REQUIRE_ASSET("gltf-simpleskin/SimpleSkin.gltf");
+  const ImportedCharacter c = importOrFail("gltf-simpleskin/SimpleSkin.gltf");
+  const Result<CharacterDesc> desc = toCharacterDesc(c, "strip");
+  ASSERT_TRUE(desc.ok()) << desc.error().describe();
+  EXPECT_EQ(desc->name, "strip");
+  EXPECT_EQ(desc->cage.positions, c.cage.positions);
+  EXPECT_EQ(desc->cage.joints, c.cage.joints);
+  EXPECT_EQ(desc->jointCount, 2u);
+  EXPECT_EQ(desc->modelToWorld, c.meshToWorld);
+  EXPECT_EQ(desc->material.baseColorFactor, glm::vec4(1.0f));
+  EXPECT_FALSE(desc->material.doubleSided);
+
+  // At rest the strip spans x in [-0.5, 0.5], y in [0, 2] in the z = 0 plane.
+  const Result<CharacterBounds> rest = characterBounds(*desc);
+  ASSERT_TRUE(rest.ok()) << rest.error().describe();
+  EXPECT_EQ(rest->min, glm::vec3(-0.5f, 0.0f, 0.0f));
+  EXPECT_EQ(rest->max, glm::vec3(0.5f, 2.0f, 0.0f));
+  // Bent at 1 s: the box of the skinned positions (whose values SimpleSkinSkinsToHandComputedPositions
+  // checks).
+  const std::vector<glm::mat4> joints =
+      jointMatrices(c.skeleton, evaluatePose(c.skeleton, &c.animations[0], 1.0));
+  const Result<CharacterBounds> bent = characterBounds(*desc, joints);
+  ASSERT_TRUE(bent.ok()) << bent.error().describe();
+  const Result<SkinnedVertices> skinned =
+      skinVertices(c.cage.positions, {}, c.cage.joints, c.cage.weights, joints);
+  ASSERT_TRUE(skinned.ok());
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& p : skinned->positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  EXPECT_EQ(bent->min, lo);
+  EXPECT_EQ(bent->max, hi);
+  EXPECT_NEAR(bent->min.x, -1.0f, 1e-5f);  // vertex 8, all joint 1, lands at (-1, 0.5)
+  EXPECT_FALSE(characterBounds(*desc, std::vector<glm::mat4>(1)).ok()) << "too few joint matrices";
 }
 
 TEST(GltfAssets, RiggedSimpleWeldsTheCylinder) {
