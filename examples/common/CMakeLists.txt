@@ -28,3 +28,12 @@ if(DERMIS_WITH_VULKAN)
   target_compile_definitions(dermis_example_device PRIVATE DERMIS_HAS_VULKAN)
 endif()
 dermis_set_warnings(dermis_example_device)
+
+# The scene every example host shows (--scene, --flip-uv, --material, --level): the default head or a glTF
+# character through dermis::import.
+if(DERMIS_WITH_IMPORT)
+  add_library(dermis_example_scene STATIC scene_loader.cpp)
+  target_include_directories(dermis_example_scene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(dermis_example_scene PUBLIC dermis::dermis dermis::import PRIVATE dermis::toolkit)
+  dermis_set_warnings(dermis_example_scene)
+endif()

@@ -3,5 +3,6 @@
 # dermis::image, so it needs the import build.
 add_executable(dermis-foreign-gl main.cpp host_scene.cpp)
 target_link_libraries(dermis-foreign-gl PRIVATE dermis::toolkit dermis::gl_host dermis::image dermis::glad
+                                                dermis_example_scene
                                                 OpenGL::EGL)
 dermis_set_warnings(dermis-foreign-gl)

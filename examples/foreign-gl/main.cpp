@@ -26,6 +26,7 @@
 #include "dermis/renderer.h"
 #include "dermis/rhi/gl/gl_device.h"
 #include "host_scene.h"
+#include "scene_loader.h"
 
 namespace {
 
@@ -53,18 +54,11 @@ Status run(const Options& options) {
   if (std::string error = scene.create(options.size); !error.empty()) return fail("host scene: " + error);
 
   // The character and a camera looking at it from the front, a little from the right and above.
-  CharacterDesc head;
-  head.name = "default-head";
-  head.cage = makeDefaultHeadCage();
-  head.material = makeDefaultHeadMaterial();
-  head.subdivision.level = 2;
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const glm::vec3& p : head.cage.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  const glm::vec3 center = 0.5f * (lo + hi);
-  const float radius = 0.5f * glm::length(hi - lo);
+  DERMIS_ASSIGN_OR_RETURN(const examples::Scene character, examples::loadScene({}));
+  const CharacterDesc& head = character.character;
+  const glm::vec3 lo = character.bounds.min, hi = character.bounds.max;
+  const glm::vec3 center = character.bounds.centre();
+  const float radius = character.bounds.radius();
   const float fovY = glm::radians(30.0f), distance = radius / std::sin(0.5f * fovY) * 1.2f;
   Camera camera;
   camera.position = center + glm::normalize(glm::vec3(0.3f, 0.25f, 1.0f)) * distance;

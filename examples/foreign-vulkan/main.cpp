@@ -19,6 +19,7 @@
 #include "dermis/image.h"
 #include "dermis/integrations/vulkan_host.h"
 #include "dermis/renderer.h"
+#include "scene_loader.h"
 
 namespace {
 
@@ -321,11 +322,8 @@ Status run(const std::string& out, uint32_t size, bool validate) {
                                          {size, size, 1, rhi::Format::D32F, Usage::DepthTarget, "host.depth"},
                                          VK_IMAGE_LAYOUT_UNDEFINED}));
   DERMIS_ASSIGN_OR_RETURN(std::unique_ptr<Renderer> renderer, Renderer::create(*dermis));
-  CharacterDesc character;
-  character.name = "head";
-  character.cage = makeDefaultHeadCage();
-  character.subdivision.level = 2;
-  character.material = makeDefaultHeadMaterial();
+  DERMIS_ASSIGN_OR_RETURN(examples::Scene scene, examples::loadScene({}));
+  CharacterDesc& character = scene.character;
   character.lightTextureWidth = character.lightTextureHeight = 1024;
   {
     DERMIS_ASSIGN_OR_RETURN(const CharacterId id, renderer->addCharacter(character));

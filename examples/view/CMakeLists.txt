@@ -15,7 +15,7 @@ add_executable(dermis-view
   orbit_camera.cpp
   panel.cpp
   presenter.cpp
-  scene_loader.cpp
+  view_scene.cpp
   screenshot.cpp
   ui_context.cpp
   viewer.cpp)
@@ -33,6 +33,6 @@ endif()
 # OpenGL 3 and Vulkan backends; the OpenGL one brings its own loader, which dlopens libGL.so.1, and the Vulkan
 # one calls the loader's exported functions (libvulkan, linked through dermis::vulkan_host).
 target_include_directories(dermis-view SYSTEM PRIVATE "${DERMIS_IMGUI_INCLUDEDIR}/backends")
-target_link_libraries(dermis-view PRIVATE dermis_example_cli
+target_link_libraries(dermis-view PRIVATE dermis_example_cli dermis_example_scene
   dermis::glfw dermis::toolkit dermis::import dermis::image dermis::glad dermis::shaders PkgConfig::DERMIS_IMGUI ${CMAKE_DL_LIBS})
 dermis_set_warnings(dermis-view)

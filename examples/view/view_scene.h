@@ -1,5 +1,5 @@
-// What dermis-view shows: the embedded default head, or one character imported from a glTF file, with its
-// skeleton and first animation.
+// What dermis-view shows: the example hosts' scene (examples/common/scene_loader.h) with a line describing it
+// and its animation played in a loop.
 #pragma once
 
 #include <optional>
@@ -25,10 +25,11 @@ struct Scene {
 };
 
 // Imports options.scene (with options.flipUv and options.material), or builds the default head when it is
-// empty.
+// empty, as examples::loadScene does.
 Result<Scene> loadScene(const Options& options);
 
-// Joint matrices of a skinned scene at `seconds` of its animation (looped), or of the rest pose without one.
+// Joint matrices of a skinned scene at `seconds` of its animation (looped), or of the rest pose without one;
+// none for a static scene.
 std::vector<glm::mat4> poseAt(const Scene& scene, double seconds);
 
 }  // namespace dermis::view

@@ -13,7 +13,7 @@
 #include "options.h"
 #include "orbit_camera.h"
 #include "panel.h"
-#include "scene_loader.h"
+#include "view_scene.h"
 #include "view_backend.h"
 
 namespace dermis::view {
