@@ -143,7 +143,7 @@ TEST(GltfAssets, SimpleSkinSkinsToHandComputedPositions) {
 TEST(GltfAssets, SimpleSkinBecomesACharacterDescWithItsBounds) {
   DERMIS_REQUIRE_ASSET("gltf-simpleskin/SimpleSkin.gltf");
   const ImportedCharacter c = importOrFail("gltf-simpleskin/SimpleSkin.gltf");
-  const Result<CharacterDesc> desc = toCharacterDesc(c, "strip");
+  Result<CharacterDesc> desc = toCharacterDesc(c, "strip");
   ASSERT_TRUE(desc.ok()) << desc.error().describe();
   EXPECT_EQ(desc->name, "strip");
   EXPECT_EQ(desc->cage.positions, c.cage.positions);
