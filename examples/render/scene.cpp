@@ -14,9 +14,9 @@ Result<Scene> loadScene(const Options& options) {
                                                                        options.material, options.level}));
   Scene scene;
   scene.lights = makeDefaultLights();
+  scene.jointMatrices = examples::poseAt(loaded, options.time);
   scene.character = std::move(loaded.character);
   scene.character.lightTextureWidth = scene.character.lightTextureHeight = options.lightTexture;
-  scene.jointMatrices = examples::poseAt(loaded, options.time);
   DERMIS_ASSIGN_OR_RETURN(const import::CharacterBounds bounds,
                           import::characterBounds(scene.character, scene.jointMatrices));
   scene.boundsCenter = bounds.centre();
