@@ -9,6 +9,7 @@
 //   DERMIS_GAUSSIAN_LAST: output (RGBA16F) = base + weight x blur(source), nothing else written
 #include "include/dermis/gaussian_blur.glsl"
 
+#include "include/dermis/shared/constants.h"
 layout(local_size_x = DERMIS_GAUSSIAN_ROW, local_size_y = DERMIS_GAUSSIAN_ROWS) in;
 
 layout(std140, binding = 0) uniform GaussianParams { DermisGaussianParams params; };

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "graph/frame_graph.h"
+#include "passes/character.h"
 #include "passes/texture_light_compute_pass.h"
 
 namespace dermis {
