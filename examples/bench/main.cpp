@@ -16,6 +16,7 @@
 #include "frame_timing.h"
 #include "headless_device.h"
 #include "plan_scenarios.h"
+#include "record_cpu.h"
 #include "sweep.h"
 
 namespace {
@@ -28,7 +29,8 @@ struct Options {
   std::vector<uint32_t> taps{8, 16, 32, 64};
   std::vector<uint32_t> gaussianTaps{3, 7, 11};
   uint32_t image = 1024;
-  bool plan = false;  // the frame-plan scenarios (plan_scenarios.cpp) instead of the per-pass sweep
+  bool plan = false;       // the frame-plan scenarios (plan_scenarios.cpp) instead of the per-pass sweep
+  bool recordCpu = false;  // recordFrame's CPU time per character (record_cpu.cpp) instead
   cli::Backend backend = cli::Backend::Gl;
 };
 
@@ -49,6 +51,8 @@ Result<Options> parse(int argc, char** argv) {
     uint32_t value = 0;
     if (arg == "--plan") {
       o.plan = true;
+    } else if (arg == "--record-cpu") {
+      o.recordCpu = true;
     } else if (arg == "--backend") {
       if (i + 1 >= argc)
         return makeError(ErrorCode::InvalidArgument, MessageId::RendererSettings, "--backend needs a value");
@@ -71,16 +75,18 @@ Result<Options> parse(int argc, char** argv) {
           ErrorCode::InvalidArgument, MessageId::RendererSettings,
           "unknown option '" + arg +
               "' (usage: dermis-bench [--frames N] [--size N] [--taps N] [--gaussian-taps N] [--image N] "
-              "[--plan] [--backend gl|vulkan] | sweep --help)");
+              "[--plan | --record-cpu] [--backend gl|vulkan] | sweep --help)");
     }
   }
   return o;
 }
 
 Status run(const Options& options) {
+  if (options.recordCpu) return bench::runRecordCpu(options.frames, options.sizes.front(), options.image);
   DERMIS_ASSIGN_OR_RETURN(cli::HeadlessDevice headless, cli::createHeadlessDevice(options.backend));
   rhi::Device& device = headless.device();
-  std::printf("device: %s | %s\n", device.info().name.c_str(), device.info().version.c_str());
+  std::printf("backend: %s | device: %s | %s\n", rhi::backendName(device.info().backend),
+              device.info().name.c_str(), device.info().version.c_str());
   const std::vector<Light> lights = makeDefaultLights();
   const Material material = makeDefaultHeadMaterial();
   const uint32_t w = options.image, h = options.image;
