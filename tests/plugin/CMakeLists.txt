@@ -91,6 +91,11 @@ dermis_add_test(dermis_frame_plan_mock_tests LABEL unit
   SOURCES frame_plan_mock_test.cpp
   LIBRARIES dermis::toolkit dermis::rhi_mock)
 
+# recordFrame's recorded calls grow linearly with the character count (counted on the mock RHI, not timed).
+dermis_add_test(dermis_record_cost_mock_tests LABEL unit
+  SOURCES record_cost_mock_test.cpp
+  LIBRARIES dermis::toolkit dermis::rhi_mock)
+
 # The final pass's direct lighting (no blur, no light texture) against the texture-space path it replaces.
 dermis_add_test(dermis_direct_lighting_gl_tests LABEL gl
   SOURCES direct_lighting_gl_test.cpp
