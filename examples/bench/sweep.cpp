@@ -307,7 +307,8 @@ Status sweep(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   DERMIS_ASSIGN_OR_RETURN(cli::HeadlessDevice headless, cli::createHeadlessDevice(o.backend));
   rhi::Device& device = headless.device();
-  std::printf("device: %s | %s\n", device.info().name.c_str(), device.info().version.c_str());
+  std::printf("backend: %s | device: %s | %s\n", rhi::backendName(device.info().backend),
+              device.info().name.c_str(), device.info().version.c_str());
   const DiffusionProfile profile =
       o.burley ? DiffusionProfile::burleySkin() : DiffusionProfile::sixGaussianSkin();
 
