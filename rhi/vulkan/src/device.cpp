@@ -60,6 +60,8 @@ VulkanDevice::~VulkanDevice() {
     vkDeviceWaitIdle(device_);
     for (Submission& submission : pending_) retire(submission);
     pending_.clear();
+    for (Submission& submission : spare_) retire(submission);
+    spare_.clear();
     freeGarbage(UINT64_MAX);
     destroyAll();
     if (commandPool_) vkDestroyCommandPool(device_, commandPool_, allocator_);

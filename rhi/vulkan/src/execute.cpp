@@ -3,6 +3,7 @@
 // tracks, bindings become one descriptor set per draw or dispatch, and pushUniforms and updateBuffer bytes
 // come from one transient host-visible buffer per submission.
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <string>
 #include <unordered_map>
@@ -53,10 +54,15 @@ class Executor {
     updatesBase_ = alignUp(list_.uniforms.size(), alignment);
     const uint64_t size = updatesBase_ + list_.updates.size();
     if (size == 0) return okStatus();
-    DERMIS_ASSIGN_OR_RETURN(
-        submission_.transient,
-        device_.createHostBuffer(size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                 "transient uniforms and updates"));
+    if (submission_.transient.size < size) {
+      // Grown to a power of two, so a reused submission settles on a buffer that fits every frame.
+      device_.destroyHostBuffer(submission_.transient);
+      DERMIS_ASSIGN_OR_RETURN(
+          submission_.transient,
+          device_.createHostBuffer(std::bit_ceil(size),
+                                   VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                   "transient uniforms and updates"));
+    }
     if (!list_.uniforms.empty())
       std::memcpy(submission_.transient.mapped, list_.uniforms.data(), list_.uniforms.size());
     if (!list_.updates.empty())
@@ -445,20 +451,24 @@ Result<const RecordedList*> VulkanDevice::prepareList(CommandList& list, const c
 Status VulkanDevice::submit(CommandList& list) {
   DERMIS_ASSIGN_OR_RETURN(const RecordedList* recorded, prepareList(list, "submit"));
   DERMIS_TRY(retireFinished(false));
-  Submission submission;
+  Submission submission = takeSpare();
   submission.serial = nextSerial_;
-  VkCommandBufferAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  allocateInfo.commandPool = commandPool_;
-  allocateInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  allocateInfo.commandBufferCount = 1;
-  DERMIS_TRY(noteLoss(check(vkAllocateCommandBuffers(device_, &allocateInfo, &submission.commandBuffer),
-                            "vkAllocateCommandBuffers")));
+  Status status = okStatus();
+  if (!submission.commandBuffer) {
+    VkCommandBufferAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    allocateInfo.commandPool = commandPool_;
+    allocateInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    allocateInfo.commandBufferCount = 1;
+    status = check(vkAllocateCommandBuffers(device_, &allocateInfo, &submission.commandBuffer),
+                   "vkAllocateCommandBuffers");
+  }
+  // The pool's buffers reset when they begin again (VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT).
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  Status status = check(vkBeginCommandBuffer(submission.commandBuffer, &begin), "vkBeginCommandBuffer");
+  if (status) status = check(vkBeginCommandBuffer(submission.commandBuffer, &begin), "vkBeginCommandBuffer");
   if (status) status = Executor(*this, *recorded, submission.commandBuffer, submission).run();
   if (status) status = check(vkEndCommandBuffer(submission.commandBuffer), "vkEndCommandBuffer");
-  if (status) {
+  if (status && !submission.fence) {
     VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     status = check(vkCreateFence(device_, &fenceInfo, allocator_, &submission.fence), "vkCreateFence");
   }
@@ -484,7 +494,12 @@ Result<uint64_t> VulkanDevice::recordInto(CommandList& list, VkCommandBuffer com
     return makeError(ErrorCode::InvalidArgument, MessageId::CmdBadArgument, "recordInto: no command buffer");
   DERMIS_ASSIGN_OR_RETURN(const RecordedList* recorded, prepareList(list, "recordInto"));
   DERMIS_TRY(retireFinished(false));
-  Submission submission;
+  Submission submission = takeSpare();
+  // Host-recorded lists run in the host's command buffer and finish by its report, not by a fence.
+  if (submission.fence) vkDestroyFence(device_, submission.fence, allocator_);
+  if (submission.commandBuffer) vkFreeCommandBuffers(device_, commandPool_, 1, &submission.commandBuffer);
+  submission.fence = VK_NULL_HANDLE;
+  submission.commandBuffer = VK_NULL_HANDLE;
   submission.serial = nextSerial_;
   if (Status status = Executor(*this, *recorded, commandBuffer, submission).run(); !status) {
     // Commands already in the host's buffer cannot be taken back; the host must not submit it.
@@ -521,7 +536,7 @@ Status VulkanDevice::retireFinished(bool wait) {
       ++it;
       continue;
     }
-    retire(*it);
+    recycle(*it);
     it = pending_.erase(it);
   }
   uint64_t oldestPending = nextSerial_;
@@ -537,6 +552,23 @@ void VulkanDevice::retire(Submission& submission) {
   submission.descriptors.release(device_, allocator_);
   submission.fence = VK_NULL_HANDLE;
   submission.commandBuffer = VK_NULL_HANDLE;
+}
+
+void VulkanDevice::recycle(Submission& submission) {
+  if (lost_ || spare_.size() >= kSpareSubmissions) return retire(submission);
+  Status reset = submission.descriptors.reset(device_);
+  if (reset && submission.fence) reset = check(vkResetFences(device_, 1, &submission.fence), "vkResetFences");
+  if (!reset) return retire(submission);
+  submission.released = false;
+  spare_.push_back(std::move(submission));
+  submission = Submission{};
+}
+
+Submission VulkanDevice::takeSpare() {
+  if (spare_.empty()) return Submission{};
+  Submission submission = std::move(spare_.back());
+  spare_.pop_back();
+  return submission;
 }
 
 void VulkanDevice::deferDestroy(std::function<void()> destroyer) {

@@ -33,23 +33,31 @@ Result<VkDescriptorSet> DescriptorAllocator::allocate(VkDevice device, const VkA
                                                       VkDescriptorSetLayout layout) {
   if (pools_.empty()) DERMIS_TRY(grow(device, allocator));
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  info.descriptorPool = pools_.back();
+  info.descriptorPool = pools_[current_];
   info.descriptorSetCount = 1;
   info.pSetLayouts = &layout;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkResult result = vkAllocateDescriptorSets(device, &info, &set);
   if (result == VK_ERROR_OUT_OF_POOL_MEMORY || result == VK_ERROR_FRAGMENTED_POOL) {
-    DERMIS_TRY(grow(device, allocator));
-    info.descriptorPool = pools_.back();
+    if (++current_ == pools_.size()) DERMIS_TRY(grow(device, allocator));
+    info.descriptorPool = pools_[current_];
     result = vkAllocateDescriptorSets(device, &info, &set);
   }
   DERMIS_TRY(check(result, "vkAllocateDescriptorSets"));
   return set;
 }
 
+Status DescriptorAllocator::reset(VkDevice device) {
+  current_ = 0;
+  for (VkDescriptorPool pool : pools_)
+    DERMIS_TRY(check(vkResetDescriptorPool(device, pool, 0), "vkResetDescriptorPool"));
+  return okStatus();
+}
+
 void DescriptorAllocator::release(VkDevice device, const VkAllocationCallbacks* allocator) {
   for (VkDescriptorPool pool : pools_) vkDestroyDescriptorPool(device, pool, allocator);
   pools_.clear();
+  current_ = 0;
 }
 
 }  // namespace dermis::rhi::vulkan

@@ -123,12 +123,12 @@ class VulkanDevice final : public Device {
 
   // -- backend internals --
   static constexpr LimitNames kLimitNames{"device",
-                                                  "maxImageDimension2D",
-                                                  "maxVertexInputAttributes",
-                                                  "maxVertexInputBindingStride",
-                                                  "maxComputeWorkGroupCount",
-                                                  "the device's label limit",
-                                                  "the device's label limit"};
+                                          "maxImageDimension2D",
+                                          "maxVertexInputAttributes",
+                                          "maxVertexInputBindingStride",
+                                          "maxComputeWorkGroupCount",
+                                          "the device's label limit",
+                                          "the device's label limit"};
   VkDevice vk() const { return device_; }
   const Limits& limits() const { return limits_; }
   const DebugUtils& debugUtils() const { return debug_; }
@@ -165,9 +165,15 @@ class VulkanDevice final : public Device {
   Status runOneShot(const std::string& what, const std::function<void(VkCommandBuffer)>& record);
   Result<VkImageView> createView(VkImage image, Format format, uint32_t baseMip, uint32_t mipCount,
                                  const std::string& name);
-  // Finished submissions free their transient memory; destroyed objects they used go with them.
+  // Finished submissions are kept for reuse (recycle); destroyed objects they used are freed.
   Status retireFinished(bool wait);
+  // Destroys what the submission holds.
   void retire(Submission& submission);
+  // A finished submission's command buffer, fence, transient buffer and descriptor pools, reset and kept for
+  // the next submission (at most kSpareSubmissions of them; the rest are retired).
+  void recycle(Submission& submission);
+  // A kept submission, or an empty one when none is kept.
+  Submission takeSpare();
   // Vulkan objects a destroy() released, freed once every submission recorded before it has finished.
   void deferDestroy(std::function<void()> destroyer);
   void freeGarbage(uint64_t completedSerial);
@@ -199,6 +205,9 @@ class VulkanDevice final : public Device {
 
   uint64_t nextSerial_ = 1;         // serial of the next submit or recordInto
   std::deque<Submission> pending_;  // in serial order
+  // Enough for the frames a host keeps in flight; more would only hold memory.
+  static constexpr size_t kSpareSubmissions = 4;
+  std::vector<Submission> spare_;
   struct Garbage {
     uint64_t serial;  // free once every submission up to this serial has finished
     std::function<void()> destroy;
