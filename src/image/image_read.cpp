@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "dermis/foundation/file_type_name.h"
 #include "dermis/image.h"
 #include "exr_check.h"
 #include "image_format.h"
@@ -141,25 +142,6 @@ Result<Image> decodeMemory(std::span<const std::byte> data, std::string_view nam
   return openAndDecode("memory", &proxy, name, choice.value());
 }
 
-// What a path that is not a regular file is, for messages; reading one could block (a FIFO) or never end
-// (/dev/zero).
-const char* fileKind(std::filesystem::file_type type) {
-  switch (type) {
-    case std::filesystem::file_type::directory:
-      return "a directory";
-    case std::filesystem::file_type::fifo:
-      return "a FIFO (named pipe)";
-    case std::filesystem::file_type::character:
-      return "a character device";
-    case std::filesystem::file_type::block:
-      return "a block device";
-    case std::filesystem::file_type::socket:
-      return "a socket";
-    default:
-      return "something else";
-  }
-}
-
 }  // namespace
 
 Result<Image> readImage(const std::filesystem::path& path) {
@@ -170,7 +152,7 @@ Result<Image> readImage(const std::filesystem::path& path) {
     return readError(ErrorCode::Io, MessageId::ImageRead, name, "file not found");
   if (!std::filesystem::is_regular_file(status))
     return readError(ErrorCode::Io, MessageId::ImageRead, name,
-                     std::string(fileKind(status.type())) + ", not a regular file");
+                     std::string(fileTypeName(status.type())) + ", not a regular file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec)
     return readError(ErrorCode::Io, MessageId::ImageRead, name, "cannot read the size: " + ec.message());

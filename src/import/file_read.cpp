@@ -8,6 +8,7 @@
 #include <cstring>
 #include <system_error>
 
+#include "dermis/foundation/file_type_name.h"
 #include "errors.h"
 
 namespace dermis::import::detail {
@@ -16,23 +17,6 @@ namespace {
 Error fileError(std::string_view what, const std::filesystem::path& path, const std::string& problem) {
   return importError(MessageId::GltfFile, std::string(what) + " '" + path.string() + "' " + problem,
                      ErrorCode::Io);
-}
-
-const char* kindOf(std::filesystem::file_type type) {
-  switch (type) {
-    case std::filesystem::file_type::directory:
-      return "a directory";
-    case std::filesystem::file_type::fifo:
-      return "a FIFO (named pipe)";
-    case std::filesystem::file_type::character:
-      return "a character device";
-    case std::filesystem::file_type::block:
-      return "a block device";
-    case std::filesystem::file_type::socket:
-      return "a socket";
-    default:
-      return "not a regular file";
-  }
 }
 
 // Closes the descriptor on every path out of readRegularFile.
@@ -49,7 +33,7 @@ std::string nonRegularFileKind(const std::filesystem::path& path) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return {};
-  return kindOf(status.type());
+  return fileTypeName(status.type());
 }
 
 Result<std::vector<std::byte>> readRegularFile(const std::filesystem::path& path, uint64_t maxBytes,
@@ -58,7 +42,7 @@ Result<std::vector<std::byte>> readRegularFile(const std::filesystem::path& path
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) return fileError(what, path, "not found");
   if (!std::filesystem::is_regular_file(status))
-    return fileError(what, path, std::string("is ") + kindOf(status.type()) + ", not a regular file");
+    return fileError(what, path, std::string("is ") + fileTypeName(status.type()) + ", not a regular file");
   // Non-blocking, so that a FIFO put in the file's place after the check cannot block the open; fstat then
   // looks at what was actually opened.
   FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
