@@ -220,39 +220,69 @@ TEST_P(Frames, SpecularExponentZeroRendersAsOneAndTenThousandStaysFiniteAndBound
 // depends on distance) must match the unit-scale one. Bound: at most 0.5% of covered texels may differ by
 // more than 1% of the brightest texel (texels on a shadow edge, where a depth comparison rounding the other
 // way flips a texel).
-TEST_P(Frames, CharactersAtScale1eMinus3And1e3ShadeLikeAtScale1) {
-  auto render = [&](float scale) {
-    FrameCase frame;
-    frame.character.name = "head";
-    frame.character.cage = makeDefaultHeadCage();
-    frame.character.subdivision.level = 1;
-    frame.character.modelToWorld = glm::scale(glm::mat4(1.0f), glm::vec3(scale));
-    frame.character.lightTextureWidth = frame.character.lightTextureHeight = 128;
-    frame.camera = lookAtCamera(scale * glm::vec3(0.0f, 0.05f, 0.6f), scale * glm::vec3(0.0f, 0.05f, 0.0f));
-    Light key = directionalAt(60.0, 1.0f, true);  // from the side: the nose shadows the cheek
-    key.direction.y = 0.3f;
-    Light fill = directionalAt(-40.0, 0.3f);
-    frame.lights = {key, fill};
-    frame.settings.shadowMapSize = 512;
-    // The raster chain, whose light texture holds the covered texels alone: the compute chain lights its
-    // gutter too, as wide as the blur's band, which is in millimetres and so spans other texels at each
-    // scale.
-    frame.settings.textureLightImplementation = RenderSettings::TextureLightImplementation::Raster;
-    frame.imageSize = 64;
-    return renderFrame(device(), frame);
-  };
-  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs unit, render(1.0f));
-  expectEveryStageFinite(unit);
+Result<FrameOutputs> renderHeadAtScale(rhi::Device& device, float scale,
+                                       RenderSettings::TextureLightImplementation lighting) {
+  FrameCase frame;
+  frame.character.name = "head";
+  frame.character.cage = makeDefaultHeadCage();
+  frame.character.subdivision.level = 1;
+  frame.character.modelToWorld = glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+  frame.character.lightTextureWidth = frame.character.lightTextureHeight = 128;
+  frame.camera = lookAtCamera(scale * glm::vec3(0.0f, 0.05f, 0.6f), scale * glm::vec3(0.0f, 0.05f, 0.0f));
+  Light key = directionalAt(60.0, 1.0f, true);  // from the side: the nose shadows the cheek
+  key.direction.y = 0.3f;
+  Light fill = directionalAt(-40.0, 0.3f);
+  frame.lights = {key, fill};
+  frame.settings.shadowMapSize = 512;
+  frame.settings.textureLightImplementation = lighting;
+  frame.imageSize = 64;
+  return renderFrame(device, frame);
+}
+
+// The light-texture values (4 a texel) that differ from `unit` by more than 1% of its brightest, counting
+// only texels `mask` covers.
+size_t valuesOffByOnePercent(const FrameOutputs& unit, const FrameOutputs& scaled, const FrameOutputs& mask) {
   const CoveredStats reference = coveredStats(unit.light);
   const double brightest = std::max({reference.max.x, reference.max.y, reference.max.z});
+  size_t differing = 0;
+  for (size_t i = 0; i < unit.light.values.size(); ++i)
+    differing += mask.light.values[i / 4 * 4 + 3] > 0.0f &&
+                 std::abs(unit.light.values[i] - scaled.light.values[i]) > 0.01 * brightest;
+  return differing;
+}
+
+// The raster chain, whose light texture holds the covered texels alone.
+TEST_P(Frames, CharactersAtScale1eMinus3And1e3ShadeLikeAtScale1) {
+  constexpr auto raster = RenderSettings::TextureLightImplementation::Raster;
+  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs unit, renderHeadAtScale(device(), 1.0f, raster));
+  expectEveryStageFinite(unit);
+  const CoveredStats reference = coveredStats(unit.light);
   for (float scale : {1e-3f, 1e3f}) {
     SCOPED_TRACE("scale " + std::to_string(scale));
-    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs scaled, render(scale));
+    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs scaled, renderHeadAtScale(device(), scale, raster));
     expectEveryStageFinite(scaled);
-    size_t differing = 0;
-    for (size_t i = 0; i < unit.light.values.size(); ++i)
-      differing += std::abs(unit.light.values[i] - scaled.light.values[i]) > 0.01 * brightest;
+    const size_t differing = valuesOffByOnePercent(unit, scaled, unit);
     EXPECT_LE(double(differing), 0.005 * 4 * double(reference.texels))
+        << differing << " light-texture values differ by more than 1% of the brightest";
+  }
+}
+
+// The compute chain (the default) under the same bound, on the texels the UV charts cover: it also lights
+// its gutter, as wide as the blur's band, which is in millimetres and so spans other texels at each scale.
+TEST_P(Frames, ComputeChainAtScale1eMinus3And1e3ShadesLikeAtScale1OnChartTexels) {
+  constexpr auto compute = RenderSettings::TextureLightImplementation::Compute;
+  STABILITY_ASSERT_OK_AND_ASSIGN(
+      FrameOutputs charts,
+      renderHeadAtScale(device(), 1.0f, RenderSettings::TextureLightImplementation::Raster));
+  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs unit, renderHeadAtScale(device(), 1.0f, compute));
+  expectEveryStageFinite(unit);
+  const CoveredStats covered = coveredStats(charts.light);
+  for (float scale : {1e-3f, 1e3f}) {
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs scaled, renderHeadAtScale(device(), scale, compute));
+    expectEveryStageFinite(scaled);
+    const size_t differing = valuesOffByOnePercent(unit, scaled, charts);
+    EXPECT_LE(double(differing), 0.005 * 4 * double(covered.texels))
         << differing << " light-texture values differ by more than 1% of the brightest";
   }
 }
