@@ -13,8 +13,8 @@
 #include "options.h"
 #include "orbit_camera.h"
 #include "panel.h"
-#include "view_scene.h"
 #include "view_backend.h"
+#include "view_scene.h"
 
 namespace dermis::view {
 

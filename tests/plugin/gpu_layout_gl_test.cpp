@@ -10,9 +10,9 @@
 #include <glad/gl.h>
 #include <gtest/gtest.h>
 
-#include "gpu/gpu_types.h"
 #include "dermis/integrations/egl_context.h"
 #include "dermis/shaders/embedded.h"
+#include "gpu/gpu_types.h"
 
 namespace dermis {
 namespace {

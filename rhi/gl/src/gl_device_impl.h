@@ -107,12 +107,12 @@ class GlDevice final : public Device {
 
   // -- backend internals --
   static constexpr LimitNames kLimitNames{"context",
-                                                  "GL_MAX_TEXTURE_SIZE",
-                                                  "GL_MAX_VERTEX_ATTRIBS",
-                                                  "GL_MAX_VERTEX_ATTRIB_STRIDE",
-                                                  "GL_MAX_COMPUTE_WORK_GROUP_COUNT",
-                                                  "the context's stack",
-                                                  "the context's debug group stack"};
+                                          "GL_MAX_TEXTURE_SIZE",
+                                          "GL_MAX_VERTEX_ATTRIBS",
+                                          "GL_MAX_VERTEX_ATTRIB_STRIDE",
+                                          "GL_MAX_COMPUTE_WORK_GROUP_COUNT",
+                                          "the context's stack",
+                                          "the context's debug group stack"};
   const GladGLContext& gl() const { return gl_; }
   // The compatibility-only functions; null on a core-profile context.
   const CompatibilityGl* compatibility() const { return compatibility_.TexEnvf ? &compatibility_ : nullptr; }
