@@ -251,40 +251,39 @@ size_t valuesOffByOnePercent(const FrameOutputs& unit, const FrameOutputs& scale
   return differing;
 }
 
-// The raster chain, whose light texture holds the covered texels alone.
-TEST_P(Frames, CharactersAtScale1eMinus3And1e3ShadeLikeAtScale1) {
-  constexpr auto raster = RenderSettings::TextureLightImplementation::Raster;
-  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs unit, renderHeadAtScale(device(), 1.0f, raster));
+// Renders the head at scales 1e-3 and 1e3 with `lighting` and holds each to `unit` (the same at scale 1)
+// over the texels `charts` covers: at most 0.5% of their values off by more than 1% of the brightest.
+void expectScalesShadeLikeUnit(rhi::Device& device, RenderSettings::TextureLightImplementation lighting,
+                               const FrameOutputs& unit, const FrameOutputs& charts) {
   expectEveryStageFinite(unit);
-  const CoveredStats reference = coveredStats(unit.light);
+  const CoveredStats covered = coveredStats(charts.light);
   for (float scale : {1e-3f, 1e3f}) {
     SCOPED_TRACE("scale " + std::to_string(scale));
-    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs scaled, renderHeadAtScale(device(), scale, raster));
+    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs scaled, renderHeadAtScale(device, scale, lighting));
     expectEveryStageFinite(scaled);
-    const size_t differing = valuesOffByOnePercent(unit, scaled, unit);
-    EXPECT_LE(double(differing), 0.005 * 4 * double(reference.texels))
+    const size_t differing = valuesOffByOnePercent(unit, scaled, charts);
+    EXPECT_LE(double(differing), 0.005 * 4 * double(covered.texels))
         << differing << " light-texture values differ by more than 1% of the brightest";
   }
 }
 
-// The compute chain (the default) under the same bound, on the texels the UV charts cover: it also lights
-// its gutter, as wide as the blur's band, which is in millimetres and so spans other texels at each scale.
+// The raster chain, whose light texture holds the covered texels alone.
+TEST_P(Frames, CharactersAtScale1eMinus3And1e3ShadeLikeAtScale1) {
+  constexpr auto raster = RenderSettings::TextureLightImplementation::Raster;
+  STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs unit, renderHeadAtScale(device(), 1.0f, raster));
+  expectScalesShadeLikeUnit(device(), raster, unit, unit);
+}
+
+// The compute chain (the default) under the same bound, on the texels the UV charts cover (the raster
+// chain's coverage): it also lights its gutter, as wide as the blur's band, which is in millimetres and so
+// spans other texels at each scale.
 TEST_P(Frames, ComputeChainAtScale1eMinus3And1e3ShadesLikeAtScale1OnChartTexels) {
   constexpr auto compute = RenderSettings::TextureLightImplementation::Compute;
   STABILITY_ASSERT_OK_AND_ASSIGN(
       FrameOutputs charts,
       renderHeadAtScale(device(), 1.0f, RenderSettings::TextureLightImplementation::Raster));
   STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs unit, renderHeadAtScale(device(), 1.0f, compute));
-  expectEveryStageFinite(unit);
-  const CoveredStats covered = coveredStats(charts.light);
-  for (float scale : {1e-3f, 1e3f}) {
-    SCOPED_TRACE("scale " + std::to_string(scale));
-    STABILITY_ASSERT_OK_AND_ASSIGN(FrameOutputs scaled, renderHeadAtScale(device(), scale, compute));
-    expectEveryStageFinite(scaled);
-    const size_t differing = valuesOffByOnePercent(unit, scaled, charts);
-    EXPECT_LE(double(differing), 0.005 * 4 * double(covered.texels))
-        << differing << " light-texture values differ by more than 1% of the brightest";
-  }
+  expectScalesShadeLikeUnit(device(), compute, unit, charts);
 }
 
 // A one-texel light texture: its single texel (centre uv (0.5, 0.5)) lies on the square, so the whole
